@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace shizuku {
 
@@ -53,44 +54,66 @@ public:
         const int D = p.dim();
         auto scalars = leapfrog::scalars(evolved);
         const std::size_t n = p.size();
-        // Kick to t + dt/2, drift to t + dt, predict the end-of-step values for the rates.
-        for (int k = 0; k < D; ++k) {
-            double* x = p.component(field::position, k);
-            double* v = p.component(field::velocity, k);
-            double* vh = p.component(halfVelocity, k);
-            const double* a = p.component(field::acceleration, k);
-#pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) {
-                vh[i] = v[i] + 0.5 * dt * a[i];
-                x[i] += dt * vh[i];
-                v[i] = vh[i] + 0.5 * dt * a[i];
+        // Kick to t + dt/2, drift to t + dt, predict the end-of-step values for the rates. One
+        // parallel region per half step, not one per component: each region wakes the threads,
+        // which costs more than these loops' work at a few 10⁴ particles per thread. The loops
+        // touch disjoint arrays, so they need no barrier between them (nowait).
+        double* x[3] = {};
+        double* v[3] = {};
+        double* vh[3] = {};
+        const double* a[3] = {};
+        auto fetch = [&]() { // pointers again after rates(), which may re-sort the particles
+            for (int k = 0; k < D; ++k) {
+                x[k] = p.component(field::position, k);
+                v[k] = p.component(field::velocity, k);
+                vh[k] = p.component(halfVelocity, k);
+                a[k] = p.component(field::acceleration, k);
+            }
+        };
+        struct Scalar {
+            double* y;
+            double* yh;
+            const double* r;
+        };
+        std::vector<Scalar> ys;
+        auto fetchScalars = [&]() {
+            ys.clear();
+            for (const auto& e : scalars) ys.push_back({p.scalar(e.value), p.scalar(halfName(e.value)), p.scalar(e.rate)});
+        };
+        fetch();
+        fetchScalars();
+#pragma omp parallel
+        {
+            for (int k = 0; k < D; ++k) {
+#pragma omp for schedule(static) nowait
+                for (std::size_t i = 0; i < n; ++i) {
+                    vh[k][i] = v[k][i] + 0.5 * dt * a[k][i];
+                    x[k][i] += dt * vh[k][i];
+                    v[k][i] = vh[k][i] + 0.5 * dt * a[k][i];
+                }
+            }
+            for (const Scalar& e : ys) {
+#pragma omp for schedule(static) nowait
+                for (std::size_t i = 0; i < n; ++i) {
+                    e.yh[i] = e.y[i] + 0.5 * dt * e.r[i];
+                    e.y[i] = e.yh[i] + 0.5 * dt * e.r[i];
+                }
             }
         }
-        for (const auto& e : scalars) {
-            double* y = p.scalar(e.value);
-            double* yh = p.scalar(halfName(e.value));
-            const double* r = p.scalar(e.rate);
-#pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) {
-                yh[i] = y[i] + 0.5 * dt * r[i];
-                y[i] = yh[i] + 0.5 * dt * r[i];
-            }
-        }
-        rates(); // may re-sort particles: fetch pointers again below
+        rates();
+        fetch();
+        fetchScalars();
         const std::size_t m = p.size();
-        for (int k = 0; k < D; ++k) {
-            double* v = p.component(field::velocity, k);
-            const double* vh = p.component(halfVelocity, k);
-            const double* a = p.component(field::acceleration, k);
-#pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < m; ++i) v[i] = vh[i] + 0.5 * dt * a[i];
-        }
-        for (const auto& e : scalars) {
-            double* y = p.scalar(e.value);
-            const double* yh = p.scalar(halfName(e.value));
-            const double* r = p.scalar(e.rate);
-#pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < m; ++i) y[i] = yh[i] + 0.5 * dt * r[i];
+#pragma omp parallel
+        {
+            for (int k = 0; k < D; ++k) {
+#pragma omp for schedule(static) nowait
+                for (std::size_t i = 0; i < m; ++i) v[k][i] = vh[k][i] + 0.5 * dt * a[k][i];
+            }
+            for (const Scalar& e : ys) {
+#pragma omp for schedule(static) nowait
+                for (std::size_t i = 0; i < m; ++i) e.y[i] = e.yh[i] + 0.5 * dt * e.r[i];
+            }
         }
     }
 

@@ -66,11 +66,31 @@ class RowReader {
 public:
     explicit RowReader(const NeighbourList& list) : list_(list) {}
     // The neighbours of real particle i, valid until the next call.
-    std::span<const std::uint32_t> operator()(std::size_t i) {
+    std::span<const std::uint32_t> operator()(std::size_t i) { return decode(i, 0); }
+
+    // The same row followed by copies of `filler` up to a multiple of `simdWidth` entries. A
+    // vectorised pair loop over it has no scalar remainder: with 20-30 candidates per row the
+    // remainder's few candidates, evaluated one at a time with branches in the kernel, cost as
+    // much as the vector iterations (measured: half of the 2D force pass's samples). The filler
+    // must add exact zeros to whatever the loop sums (i itself does for the pair forces: r = 0).
+    std::span<const std::uint32_t> padded(std::size_t i, std::uint32_t filler) {
+        const std::span<const std::uint32_t> row = decode(i, simdWidth);
+        const std::size_t size = paddedSize(row.size());
+        std::uint32_t* out = buffer_.data();
+        for (std::size_t k = row.size(); k < size; ++k) out[k] = filler;
+        return {out, size};
+    }
+
+    // Doubles per AVX-512 register; a multiple of the AVX2 width too.
+    static constexpr std::size_t simdWidth = 8;
+    static std::size_t paddedSize(std::size_t n) { return (n + simdWidth - 1) / simdWidth * simdWidth; }
+
+private:
+    std::span<const std::uint32_t> decode(std::size_t i, std::size_t spare) {
         const std::uint64_t first = list_.offset[i];
         const std::size_t far = list_.farCount[i];
         const std::size_t near = list_.offset[i + 1] - first - 2 * far;
-        if (buffer_.size() < near + far) buffer_.resize(near + far);
+        if (buffer_.size() < near + far + spare) buffer_.resize(near + far + spare);
         std::uint32_t* out = buffer_.data();
         const std::uint16_t* w = list_.words.data() + first;
         const auto base = static_cast<std::uint32_t>(i);
@@ -83,7 +103,6 @@ public:
         return {out, near + far};
     }
 
-private:
     const NeighbourList& list_;
     std::vector<std::uint32_t> buffer_;
 };

@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace shizuku {
@@ -64,34 +66,45 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                                    set.eta, K::name, D, etaMin));
     }
     SmoothingLengthReport report;
-    std::size_t capped = 0, unconverged = 0, worst = 0;
+    std::size_t capped = 0, unconverged = 0;
     std::uint64_t neighbours = 0;
     int maxIt = 0;
     bool needLarger = false;
     const double invEtaD = 1.0 / powD<D>(set.eta);
     const double f0 = kernels::shapeF<K, D>(0.0);
 
-#pragma omp parallel reduction(+ : capped, unconverged, neighbours) reduction(max : maxIt) reduction(|| : needLarger)
+    // worst: the lowest unconverged index, the same particle for any thread count.
+    std::size_t worst = std::numeric_limits<std::size_t>::max();
+#pragma omp parallel reduction(+ : capped, unconverged, neighbours) reduction(max : maxIt) reduction(|| : needLarger) \
+    reduction(min : worst)
     {
         std::vector<double> rs, ws; // candidate distances and weights, gathered once per particle
         RowReader rows(cand);
-#pragma omp for schedule(static)
+        // Guided (see PairLoop.hpp): balances cores of unequal speed and keeps each thread's
+        // particles contiguous. Each particle's result does not depend on which thread computes it.
+#pragma omp for schedule(guided, 256)
         for (std::size_t slot = 0; slot < count; ++slot) {
             const std::size_t i = active ? (*active)[slot] : slot;
             // Candidates within the reach of i: every h this particle may take sees all of them.
             // Compacted without a branch (each candidate is written, the count advances only
-            // for those within reach), then one vectorised pass takes the square roots.
+            // for those within reach; scalar loads, which beat vector gathers here), then padded
+            // to a multiple of the vector width with candidates at r = 2R, where every kernel is
+            // exactly zero for any h the iteration may take (H <= R). So the square roots and
+            // the kernel sums are vector loops without a scalar remainder (measured in 2D: the
+            // remainder, one candidate at a time with the kernel's branches, cost as much as the
+            // vector iterations).
             const double R = search.reach(i);
+            const double R2 = R * R, far2 = 4 * R2;
             const double xi[3] = {x[0][i], D > 1 ? x[1][i] : 0.0, D > 2 ? x[2][i] : 0.0};
             const std::span<const std::uint32_t> row = rows(i);
             const std::size_t count = row.size();
-            if (rs.size() < count) {
-                rs.resize(count);
-                ws.resize(count);
+            if (rs.size() < RowReader::paddedSize(count)) {
+                rs.resize(RowReader::paddedSize(count));
+                ws.resize(RowReader::paddedSize(count));
             }
             double* rw = rs.data();
             double* wv = ws.data();
-            std::size_t m = 0;
+            std::size_t within = 0;
             for (std::size_t c = 0; c < count; ++c) {
                 const std::uint32_t j = row[c];
                 double r2 = 0;
@@ -99,9 +112,14 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                     const double d = xi[k] - x[k][j];
                     r2 += d * d;
                 }
-                rw[m] = r2;
-                wv[m] = w[j];
-                m += r2 < R * R;
+                rw[within] = r2;
+                wv[within] = w[j];
+                within += r2 < R2;
+            }
+            const std::size_t m = RowReader::paddedSize(within);
+            for (std::size_t c = within; c < m; ++c) {
+                rw[c] = far2;
+                wv[c] = 0;
             }
 #pragma omp simd
             for (std::size_t c = 0; c < m; ++c) rw[c] = std::sqrt(rw[c]);
@@ -110,9 +128,12 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             const double* ww = wv;
             // F(h) = s(h) (h/η)^D - w_i, increasing in h where the solution is sought. The kernel
             // constants C/H^D are taken out of the sums, so the loop is a branch-free polynomial
-            // in q that vectorises.
+            // in q that vectorises. Around it the iteration is a chain of dependent scalar
+            // operations, so it has one division per evaluation (1/H, kept in invH for the
+            // Newton step) and one per step.
+            double invH = 0;
             auto evaluate = [&](double hh, double& s, double& dsdh) {
-                const double invH = 1.0 / (gamma * hh);
+                invH = 1.0 / (gamma * hh);
                 double fs = wi * f0, gs = wi * D * f0; // self term: q = 0
 #pragma omp simd reduction(+ : fs, gs)
                 for (std::size_t c = 0; c < m; ++c) {
@@ -148,15 +169,14 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                     b = hh;
                     sawHigh = true;
                 }
-                double dF = powD<D>(hh) * invEtaD * (dsdh + D * s / hh);
+                double dF = powD<D>(hh) * invEtaD * (dsdh + D * gamma * s * invH); // s / h = γ s / H
                 double next = dF > 0 ? hh - F / dF : 0.5 * (a + b);
                 // Newton left the bracket: bisect. The ends count as inside: at the root Newton's
                 // step rounds to zero, next == hh == a or b, and that is convergence, not a reason
                 // to jump to the middle of a bracket whose other end may be far (up to ~30 wasted
                 // bisections back towards the root).
                 if (!(next >= a && next <= b)) next = 0.5 * (a + b);
-                double change = std::abs(next - hh) / hh;
-                if (change < set.tolerance) {
+                if (std::abs(next - hh) < set.tolerance * hh) { // relative change below the tolerance
                     // Keep the h just evaluated: it solves the constraint to within the tolerance
                     // (Newton's step from it is smaller than that), and its sums are at hand, so no
                     // evaluation is needed after the loop. This halves the cost of a converged
@@ -203,8 +223,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             maxIt = std::max(maxIt, std::min(it + 1, set.maxIterations));
             if (!converged) {
                 ++unconverged;
-#pragma omp critical
-                worst = i;
+                worst = std::min(worst, i);
             }
         }
     }
@@ -213,7 +232,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
     report.capped = capped;
     report.maxIterations = maxIt;
     report.unconverged = unconverged;
-    report.worstParticle = worst;
+    report.worstParticle = unconverged ? worst : 0;
     return report;
 }
 

@@ -30,7 +30,7 @@ struct SmoothingLengthReport {
     std::size_t capped = 0;        // particles held at hMin or hMax
     int maxIterations = 0;         // worst iteration count
     std::size_t unconverged = 0;   // particles that hit the iteration cap
-    std::size_t worstParticle = 0; // index of an unconverged particle (for messages)
+    std::size_t worstParticle = 0; // lowest index of an unconverged particle (for messages)
     std::uint64_t neighbours = 0;  // Σ_i #{j : r_ij < H_i} at the solved h (self excluded)
 };
 

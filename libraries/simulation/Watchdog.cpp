@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
+
+#include <omp.h>
 
 namespace shizuku {
 
@@ -102,37 +105,71 @@ std::string writeDump(const Particles& p, const NeighbourList& pairs, std::size_
 void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_t step, double time,
                     const char* stage, const fs::path& crashDir) {
     const std::size_t n = p.size();
-    std::size_t bad = none;
-    std::string why;
     // Every field must be finite: evolved variables (u, V, Y), their rates, accelerations, the
     // state (ρ, P, c) and the formulation's scratch alike. A NaN anywhere spreads within a step.
-    // The first bad index of a field is a min-reduction: the same particle for any thread count.
+    std::vector<const double*> columns;
+    std::vector<const std::string*> columnField;
     for (const auto& name : p.fieldNames()) {
         const Field& f = p.field(name);
-        for (int k = 0; k < (f.vector ? p.dim() : 1) && bad == none; ++k) {
-            const double* x = f.data[k].data();
-            std::size_t first = none;
-#pragma omp parallel for schedule(static) reduction(min : first)
-            for (std::size_t i = 0; i < n; ++i) {
-                if (!std::isfinite(x[i])) first = std::min(first, i);
-            }
-            if (first != none) {
-                bad = first;
-                why = fmt::format("a non-finite value (NaN or Inf) in {}", name);
-            }
+        for (int k = 0; k < (f.vector ? p.dim() : 1); ++k) {
+            columns.push_back(f.data[k].data());
+            columnField.push_back(&name);
         }
-        if (bad != none) break;
     }
-    // Then values no physical state has.
     const double* rho = p.scalar(field::density);
     const double* h = p.scalar(field::smoothingLength);
     const double* u = p.scalar(field::internalEnergy);
     const double* c = p.has(field::soundSpeed) ? p.scalar(field::soundSpeed) : nullptr;
-    std::size_t firstOdd = none;
-#pragma omp parallel for schedule(static) reduction(min : firstOdd)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!(rho[i] > 0) || !(h[i] > 0) || u[i] < 0 || (c && c[i] < 0)) firstOdd = std::min(firstOdd, i);
+    // One parallel region for the whole check (it runs twice a step: one region per column cost
+    // more in thread wake-ups than the scan itself). Each thread scans its own contiguous range
+    // of every column with a vectorised count and looks for the index only where the count is
+    // not zero; the first bad index per column is a min over threads, so the particle named is
+    // the same for any thread count.
+    const std::size_t nColumns = columns.size();
+    std::vector<std::size_t> firstBad(nColumns + 1, none); // the last entry: values no state has
+#pragma omp parallel
+    {
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
+        std::vector<std::size_t> mine(nColumns + 1, none);
+        for (std::size_t col = 0; col < nColumns; ++col) {
+            const double* x = columns[col];
+            std::size_t nonFinite = 0;
+#pragma omp simd reduction(+ : nonFinite)
+            for (std::size_t i = begin; i < end; ++i) nonFinite += !std::isfinite(x[i]);
+            if (nonFinite == 0) continue;
+            for (std::size_t i = begin; i < end; ++i) {
+                if (!std::isfinite(x[i])) {
+                    mine[col] = i;
+                    break;
+                }
+            }
+        }
+        std::size_t odd = 0;
+#pragma omp simd reduction(+ : odd)
+        for (std::size_t i = begin; i < end; ++i) odd += !(rho[i] > 0) || !(h[i] > 0) || u[i] < 0 || (c && c[i] < 0);
+        if (odd) {
+            for (std::size_t i = begin; i < end; ++i) {
+                if (!(rho[i] > 0) || !(h[i] > 0) || u[i] < 0 || (c && c[i] < 0)) {
+                    mine[nColumns] = i;
+                    break;
+                }
+            }
+        }
+#pragma omp critical(shizukuWatchdog)
+        for (std::size_t col = 0; col <= nColumns; ++col) firstBad[col] = std::min(firstBad[col], mine[col]);
     }
+    std::size_t bad = none;
+    std::string why;
+    for (std::size_t col = 0; col < nColumns && bad == none; ++col) {
+        if (firstBad[col] != none) {
+            bad = firstBad[col];
+            why = fmt::format("a non-finite value (NaN or Inf) in {}", *columnField[col]);
+        }
+    }
+    // Then values no physical state has.
+    const std::size_t firstOdd = firstBad[nColumns];
     for (std::size_t i = firstOdd; i < n && bad == none; ++i) {
         if (!(rho[i] > 0)) {
             bad = i;

@@ -1,9 +1,9 @@
 // Whole-case throughput: a uniform periodic box (3D 64³ with ~48 neighbours, 2D 256² with ~25),
 // a few steps after a warm-up, reporting ns per particle per step (total and per stage),
-// neighbour pairs per second, memory per particle and the per-stage split, for 1 and 2 threads,
-// as the median of several repetitions.
+// neighbour pairs per second, memory per particle and the per-stage split, for 1 and 2 threads
+// (their blocks of steps interleaved), as the median of several repetitions.
 //   runBoxBenchmark [--dim 3] [--per-side 64] [--formulation standardSPH] [--steps 10] [--repeat 3]
-//                   [--threads 1,2] [--scaling 22,32,46,64,100] [--core-check]
+//                   [--threads 1,2] [--pin] [--scaling 22,32,46,64,100] [--core-check]
 #include "BoxCase.hpp"
 
 #include "simulation/Simulation.hpp"
@@ -12,6 +12,8 @@
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
+#include <pthread.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -41,6 +43,7 @@ double residentBytes() {
 
 struct Result {
     int threads = 1;
+    int cpu = -1;                    // the CPU a one-thread run was pinned to (-1: not pinned)
     std::size_t particles = 0;
     double nsPerStep = 0;            // median over repetitions, ns per particle per step
     double cpuNsPerStep = 0;         // the same in CPU time of the process (all threads): on a
@@ -58,56 +61,111 @@ struct Result {
     std::map<std::string, double> stage; // ns per particle per step
 };
 
-Result measure(const std::filesystem::path& dir, int threads, int steps, int repeat) {
-    omp_set_num_threads(threads);
+// One simulation, stepped in blocks of `steps`: each repetition runs one block per thread count
+// in turn (1, 2, 1, 2, ...), so that a change of the machine's speed (other processes, other
+// virtual machines on the host) hits every thread count alike and the per-repetition ratios
+// stay fair. Results do not depend on the thread count, so the counts can share the run.
+// A run with `cpu >= 0` pins the (single) master thread to that CPU for its blocks: the two
+// vCPUs of this machine do not always run at the same speed, and a one-thread figure means
+// little unless one knows which core it ran on.
+struct RunSpec {
+    int threads = 1;
+    int cpu = -1;
+};
+
+// Pins the calling thread to `cpu` for the lifetime of the object (nothing when cpu < 0).
+class PinnedTo {
+public:
+    explicit PinnedTo(int cpu) : active_(cpu >= 0) {
+        if (!active_) return;
+        pthread_getaffinity_np(pthread_self(), sizeof saved_, &saved_);
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        CPU_SET(cpu, &one);
+        if (pthread_setaffinity_np(pthread_self(), sizeof one, &one) != 0) {
+            throw std::runtime_error(fmt::format("cannot pin to CPU {}", cpu));
+        }
+    }
+    ~PinnedTo() {
+        if (active_) pthread_setaffinity_np(pthread_self(), sizeof saved_, &saved_);
+    }
+    PinnedTo(const PinnedTo&) = delete;
+    PinnedTo& operator=(const PinnedTo&) = delete;
+
+private:
+    bool active_;
+    cpu_set_t saved_{};
+};
+
+std::vector<Result> measure(const std::filesystem::path& dir, const std::vector<RunSpec>& runs, int steps, int repeat,
+                            std::vector<double>* pairedSpeedups = nullptr) {
+    // The thread pool is created before any pinning: a worker inherits the affinity of the
+    // thread that creates it, and workers created while the master is pinned would share its CPU.
+    int most = 1;
+    for (const RunSpec& r : runs) most = std::max(most, r.threads);
+#pragma omp parallel num_threads(most)
+    {
+    }
     const double rss0 = residentBytes();
     Case c(dir);
     Simulation sim(c);
+    omp_set_num_threads(runs.front().threads);
     sim.initialise(); // warm-up: two rate evaluations
     sim.step(1e30);
-    Result r;
-    r.threads = threads;
     const double n = static_cast<double>(sim.particles().size());
-    r.particles = sim.particles().size();
-    const StageTimers before = sim.timers();
-    const std::uint64_t pairs0 = sim.pairCount(), builds0 = sim.listBuilds();
-    std::vector<double> per, cpu;
-    double wallTotal = 0;
+    const std::size_t nt = runs.size();
+    std::vector<Result> results(nt);
+    std::vector<std::vector<double>> per(nt), cpu(nt);
+    std::vector<double> wallTotal(nt, 0), pairs(nt, 0), builds(nt, 0);
     for (int k = 0; k < repeat; ++k) {
-        const double t0 = wallSeconds();
-        const std::clock_t c0 = std::clock();
-        for (int s = 0; s < steps; ++s) sim.step(1e30);
-        const double wall = wallSeconds() - t0;
-        const double cpuSec = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-        wallTotal += wall;
-        per.push_back(1e9 * wall / (n * steps));
-        cpu.push_back(1e9 * cpuSec / (n * steps));
+        for (std::size_t t = 0; t < nt; ++t) {
+            omp_set_num_threads(runs[t].threads);
+            const PinnedTo pin(runs[t].threads == 1 ? runs[t].cpu : -1);
+            const StageTimers before = sim.timers();
+            const std::uint64_t pairs0 = sim.pairCount(), builds0 = sim.listBuilds();
+            const double t0 = wallSeconds();
+            const std::clock_t c0 = std::clock();
+            for (int s = 0; s < steps; ++s) sim.step(1e30);
+            const double wall = wallSeconds() - t0;
+            const double cpuSec = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+            wallTotal[t] += wall;
+            per[t].push_back(1e9 * wall / (n * steps));
+            cpu[t].push_back(1e9 * cpuSec / (n * steps));
+            pairs[t] += static_cast<double>(sim.pairCount() - pairs0);
+            builds[t] += static_cast<double>(sim.listBuilds() - builds0);
+            for (const auto& stage : sim.timers().stages()) {
+                results[t].stage[stage] += sim.timers().seconds(stage) - before.seconds(stage);
+            }
+        }
+        if (pairedSpeedups && nt > 1) pairedSpeedups->push_back(per[0].back() / per[nt - 1].back());
     }
-    r.cpuNsPerStep = median(cpu);
     const double allSteps = static_cast<double>(steps) * repeat;
-    r.nsPerStep = median(per);
-    const double pairs = static_cast<double>(sim.pairCount() - pairs0);
-    r.pairsPerSecond = pairs / wallTotal;
-    r.neighbours = pairs / allSteps / n;
-    r.candidates = static_cast<double>(sim.pairs().pairs()) / n;
-    r.builds = static_cast<double>(sim.listBuilds() - builds0) / allSteps;
     const Particles& p = sim.particles();
-    r.fieldBytes = static_cast<double>(p.bytes()) / n;
-    r.listBytes = static_cast<double>(sim.pairs().bytes()) / n;
-    r.searchBytes = static_cast<double>(sim.neighbourSearch().bytes() - sim.pairs().bytes()) / n;
-    r.scratchBytes = static_cast<double>(sim.formulation().scratchBytes()) / n;
-    r.residentBytes = (residentBytes() - rss0) / n;
-    for (const auto& stage : sim.timers().stages()) {
-        const double sec = sim.timers().seconds(stage) - before.seconds(stage);
-        r.stage[stage] = 1e9 * sec / (n * allSteps);
+    for (std::size_t t = 0; t < nt; ++t) {
+        Result& r = results[t];
+        r.threads = runs[t].threads;
+        r.cpu = runs[t].threads == 1 ? runs[t].cpu : -1;
+        r.particles = sim.particles().size();
+        r.cpuNsPerStep = median(cpu[t]);
+        r.nsPerStep = median(per[t]);
+        r.pairsPerSecond = pairs[t] / wallTotal[t];
+        r.neighbours = pairs[t] / allSteps / n;
+        r.candidates = static_cast<double>(sim.pairs().pairs()) / n;
+        r.builds = builds[t] / allSteps;
+        r.fieldBytes = static_cast<double>(p.bytes()) / n;
+        r.listBytes = static_cast<double>(sim.pairs().bytes()) / n;
+        r.searchBytes = static_cast<double>(sim.neighbourSearch().bytes() - sim.pairs().bytes()) / n;
+        r.scratchBytes = static_cast<double>(sim.formulation().scratchBytes()) / n;
+        r.residentBytes = (residentBytes() - rss0) / n; // the run as a whole: all thread counts
+        for (auto& [stage, sec] : r.stage) sec = 1e9 * sec / (n * allSteps);
     }
-    return r;
+    return results;
 }
 
 void printResult(const Result& r) {
     fmt::print("{:>7} {:>10} {:>10.1f} {:>10.1f} {:>12.4g} {:>8.1f} {:>8.1f} {:>9.3f} {:>8.0f} {:>8.0f} {:>8.0f} {:>8.0f} {:>8.0f} "
                "{:>8.0f}\n",
-               r.threads, r.particles, r.nsPerStep, r.cpuNsPerStep, r.pairsPerSecond, r.neighbours, r.candidates,
+               r.cpu >= 0 ? fmt::format("1@cpu{}", r.cpu) : fmt::format("{}", r.threads), r.particles, r.nsPerStep, r.cpuNsPerStep, r.pairsPerSecond, r.neighbours, r.candidates,
                r.builds, r.fieldBytes, r.listBytes, r.searchBytes, r.scratchBytes,
                r.fieldBytes + r.listBytes + r.searchBytes + r.scratchBytes, r.residentBytes);
     double densityForce = 0;
@@ -134,14 +192,32 @@ double chain(long iterations, double seed) {
     return a;
 }
 
+// The same with 64 independent chains that the compiler vectorises (8 AVX-512 registers of
+// fused multiply-adds in flight): this one needs the floating-point units of a whole core. Two
+// vCPUs that are hyperthreads of one physical core run two dependent chains at full speed each
+// (a chain leaves the units idle most of the time), but not two of these: there the throughput
+// check reports about 1x where the chain check reports 2x.
+double throughput(long iterations, double seed) {
+    constexpr int lanes = 64;
+    double a[lanes], b = 1.0 + 1e-9 * seed;
+    for (int l = 0; l < lanes; ++l) a[l] = seed + l;
+    for (long k = 0; k < iterations / lanes; ++k) {
+#pragma omp simd
+        for (int l = 0; l < lanes; ++l) a[l] = a[l] * b + 1e-12;
+    }
+    double sum = 0;
+    for (int l = 0; l < lanes; ++l) sum += a[l];
+    return sum;
+}
+
 double threadSeconds() {
     timespec t{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void coreCheck() {
-    const long total = 800000000L;
+// Times `work(iterations, seed)` on one thread, then half of it on each of two threads at once.
+template <class Work> void coreCheck(const char* what, long total, Work work) {
     // The results are printed: a chain whose value is never used is deleted by the compiler (a
     // `volatile` local inside an OpenMP region did not prevent it: the old check timed an empty
     // loop on two threads).
@@ -151,7 +227,7 @@ void coreCheck() {
     for (int rep = 0; rep < 5; ++rep) {
         double t0 = wallSeconds();
         const double c1 = threadSeconds();
-        checksum += chain(total, seed);
+        checksum += work(total, seed);
         cpuOne.push_back(threadSeconds() - c1);
         one.push_back(wallSeconds() - t0);
         double cpu[2] = {0, 0}, result[2] = {0, 0};
@@ -160,7 +236,7 @@ void coreCheck() {
         {
             const int t = omp_get_thread_num();
             const double c0 = threadSeconds();
-            result[t] = chain(total / 2, seed + t);
+            result[t] = work(total / 2, seed + t);
             cpu[t] = threadSeconds() - c0;
         }
         two.push_back(wallSeconds() - t0);
@@ -168,10 +244,15 @@ void coreCheck() {
         checksum += result[0] + result[1];
     }
     const double speedup = median(one) / median(two);
-    fmt::print("core check: fixed work {:.3f} s on 1 thread (CPU {:.3f} s), {:.3f} s split over 2 threads (CPU {:.3f} s "
-               "per thread): speed-up {:.2f}x ({}; medians of 5; checksum {:.6g})\n",
-               median(one), median(cpuOne), median(two), median(cpuTwo), speedup,
+    fmt::print("core check ({}): fixed work {:.3f} s on 1 thread (CPU {:.3f} s), {:.3f} s split over 2 threads (CPU "
+               "{:.3f} s per thread): speed-up {:.2f}x ({}; medians of 5; checksum {:.6g})\n",
+               what, median(one), median(cpuOne), median(two), median(cpuTwo), speedup,
                speedup > 1.8 ? "two free cores" : "the two threads did not get two cores throughout", checksum);
+}
+
+void coreCheck() {
+    coreCheck("dependent chain", 800000000L, chain);
+    coreCheck("vector throughput", 25600000000L, throughput);
 }
 
 } // namespace
@@ -182,7 +263,7 @@ int main(int argc, char** argv) {
     int dim = 3, perSide = 64, steps = 10, repeat = 3;
     std::string formulation = "standardSPH", kernel = "cubicSpline";
     double eta = 0;
-    bool check = false;
+    bool check = false, pin = false;
     std::vector<int> threads{1, 2}, scaling;
     app.add_option("--dim", dim)->check(CLI::Range(1, 3));
     app.add_option("--per-side", perSide, "particles per unit length");
@@ -194,6 +275,7 @@ int main(int argc, char** argv) {
     app.add_option("--threads", threads)->delimiter(',');
     app.add_option("--scaling", scaling, "per-side values for a scaling table (one thread)")->delimiter(',');
     app.add_flag("--core-check", check, "first time a fixed-work loop on 1 and 2 threads");
+    app.add_flag("--pin", pin, "run the one-thread blocks pinned to each CPU in turn (their speeds can differ)");
     CLI11_PARSE(app, argc, argv);
     if (eta == 0) eta = dim == 3 ? 1.2348 : dim == 2 ? 1.59 : 1.2;
     spdlog::set_level(spdlog::level::warn);
@@ -204,7 +286,7 @@ int main(int argc, char** argv) {
         printHeader();
         for (int side : scaling) {
             auto dir = bench::writeBoxCase(dim, side, formulation, eta, kernel);
-            printResult(measure(dir, threads.front(), steps, repeat));
+            printResult(measure(dir, {RunSpec{threads.front(), -1}}, steps, repeat).front());
             std::filesystem::remove_all(dir.parent_path());
         }
         return 0;
@@ -213,14 +295,46 @@ int main(int argc, char** argv) {
     fmt::print("{}D box, {} per side, {}, {}, eta {}, {} steps x {} repetitions (median)\n", dim, perSide, formulation,
                kernel, eta, steps, repeat);
     printHeader();
-    std::vector<Result> results;
+    std::vector<RunSpec> runs;
+    const int cpus = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
     for (int t : threads) {
-        results.push_back(measure(dir, t, steps, repeat));
-        printResult(results.back());
+        if (t == 1 && pin) {
+            for (int cpu = 0; cpu < cpus; ++cpu) runs.push_back({1, cpu});
+        } else {
+            runs.push_back({t, -1});
+        }
     }
-    if (results.size() > 1) {
-        fmt::print("speed-up {} -> {} threads: {:.2f}x\n", results.front().threads, results.back().threads,
-                   results.front().nsPerStep / results.back().nsPerStep);
+    std::vector<double> paired;
+    const std::vector<Result> results = measure(dir, runs, steps, repeat, &paired);
+    for (const Result& r : results) printResult(r);
+    auto densityForce = [](const Result& r) {
+        return r.stage.at("smoothing length") + r.stage.at("state (EOS)") + r.stage.at("forces");
+    };
+    const Result& last = results.back();
+    if (results.size() > 1 && !pin) {
+        std::sort(paired.begin(), paired.end());
+        fmt::print("speed-up {} -> {} threads: whole step {:.2f}x (median of the {} repetitions' own ratios, range "
+                   "{:.2f}-{:.2f}x; ratio of the medians {:.2f}x), density + force {:.2f}x (summed stage times)\n",
+                   results.front().threads, last.threads, median(paired), paired.size(), paired.front(),
+                   paired.back(), results.front().nsPerStep / last.nsPerStep,
+                   densityForce(results.front()) / densityForce(last));
+    }
+    if (pin && last.threads > 1) {
+        // One thread on each core in turn: the fastest core is the baseline, and the cores'
+        // speeds together give the best any split of the work could do, 1 / Σ (1 / t_core).
+        double fastest = 1e300, fastestDF = 1e300, rate = 0, rateDF = 0;
+        for (const Result& r : results) {
+            if (r.cpu < 0) continue;
+            fastest = std::min(fastest, r.nsPerStep);
+            fastestDF = std::min(fastestDF, densityForce(r));
+            rate += 1 / r.nsPerStep;
+            rateDF += 1 / densityForce(r);
+        }
+        fmt::print("{} threads against one on the fastest core: whole step {:.2f}x, density + force {:.2f}x; the "
+                   "cores' own speeds allow at most {:.2f}x / {:.2f}x (a core that is slower than the other "
+                   "caps what a second thread can add)\n",
+                   last.threads, fastest / last.nsPerStep, fastestDF / densityForce(last), fastest * rate,
+                   fastestDF * rateDF);
     }
     std::filesystem::remove_all(dir.parent_path());
     return 0;

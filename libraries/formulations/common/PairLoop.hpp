@@ -10,11 +10,19 @@
 // within support. The functor receives a `Pair` with the separation and the kernel gradients at
 // both smoothing lengths; it never divides by r (1/r is 0 for coincident particles).
 //
+// Pair passes are scheduled `guided`: each thread takes large contiguous blocks of i first, then
+// ever smaller ones. Contiguous blocks keep the neighbour data of consecutive i in that core's
+// cache (a `dynamic` schedule of small chunks alternates the threads along the particles, so
+// both cores stream nearly all the data: measured 1.56x on two threads in 2D against 1.84x
+// guided); the small blocks at the end balance cores of unequal speed (the two vCPUs here were
+// at times 25-40 % apart, where a `static` split waits for the slower half).
+//
 // The hottest passes (standard SPH forces, the shared pressure force) have their own loops with
 // scalar accumulators that the compiler vectorises (`#pragma omp simd`): there a candidate
 // beyond support needs no test, its kernel terms are exactly zero, and only the signal velocity
 // is masked. `KernelFactors` gives them the per-particle constants.
 #include "core/FieldNames.hpp"
+#include "core/ResizeExact.hpp"
 #include "formulations/common/StepContext.hpp"
 
 #include <algorithm>
@@ -36,7 +44,7 @@ template <int D> struct Pair {
 inline void computeInverseSupport(Particles& p, double supportRatio, std::vector<double>& invH) {
     const double* h = p.scalar(field::smoothingLength);
     const std::size_t total = p.total();
-    invH.resize(total);
+    resizeExact(invH, total); // held between steps (formulation scratch)
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < total; ++i) invH[i] = 1.0 / (supportRatio * h[i]);
 }
@@ -72,7 +80,7 @@ void forEachPair(const StepContext& ctx, const std::vector<double>& invH, Body&&
 #pragma omp parallel
     {
         RowReader rows(ctx.pairs);
-#pragma omp for schedule(dynamic, 256)
+#pragma omp for schedule(guided, 256)
         for (std::size_t slot = 0; slot < count; ++slot) {
             const std::size_t i = ctx.activeIndex(slot);
             Acc acc{};

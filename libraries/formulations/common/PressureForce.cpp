@@ -41,10 +41,12 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::v
 #pragma omp parallel
     {
         RowReader rows(ctx.pairs);
-#pragma omp for schedule(dynamic, 256)
+#pragma omp for schedule(guided, 256) // contiguous blocks, balanced at the end (PairLoop.hpp)
         for (std::size_t slot = 0; slot < nActive; ++slot) {
             const std::size_t i = ctx.activeIndex(slot);
-            const std::span<const std::uint32_t> row = rows(i);
+            // Padded with i itself: r = 0 gives 1/r = 0, so every term of the pad is an exact
+            // zero (its signal velocity, 2 c_i, is the floor applied below anyway).
+            const std::span<const std::uint32_t> row = rows.padded(i, static_cast<std::uint32_t>(i));
             const std::uint32_t* idx = row.data();
             const std::size_t count = row.size();
             const double xi[3] = {xp[0][i], xp[1][i], xp[2][i]}, vi[3] = {v[0][i], v[1][i], v[2][i]};

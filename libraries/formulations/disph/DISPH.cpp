@@ -1,6 +1,7 @@
 #include "formulations/disph/DISPH.hpp"
 
 #include "core/FieldNames.hpp"
+#include "core/ResizeExact.hpp"
 #include "eos/IdealGas.hpp"
 #include "formulations/common/GradH.hpp"
 #include "formulations/common/KernelSum.hpp"
@@ -106,7 +107,7 @@ void DISPH::computeState(StepContext& ctx) {
     const std::size_t n = p.size();
     if (hFromNumber_) {
         // h was set by n = Σ W: q = Σ U W is a second sum at that h, with its own ∂q/∂h.
-        dqdh_.resize(n);
+        resizeExact(dqdh_, n);
         kernelSum(ctx, U, invH_, q, dqdh_.data());
     } else {
         std::copy(s, s + n, q);

@@ -1,6 +1,7 @@
 #include "formulations/volume/VolumeSPH.hpp"
 
 #include "core/FieldNames.hpp"
+#include "core/ResizeExact.hpp"
 #include "formulations/common/EosEvaluation.hpp"
 #include "formulations/common/GradH.hpp"
 #include "formulations/common/ParticleError.hpp"
@@ -111,15 +112,15 @@ void VolumeSPH::computeRates(StepContext& ctx) {
         // Read here, not in computeState: effects' prepare() (walls) may have set P and V.
         const std::size_t all = p.total();
         const double* dsdh = p.scalar("KernelSumDh");
-        phi_.resize(all);
-        pressureFactor_.resize(all);
+        resizeExact(phi_, all);
+        resizeExact(pressureFactor_, all);
         for (std::size_t i = 0; i < all; ++i) {
             phi_[i] = gradHFactor(h[i], s[i], dsdh[i], p.dim()) / s[i];
             pressureFactor_[i] = P[i] * phi_[i];
         }
         w.pi = pressureFactor_.data();
     }
-    divSum_.resize(n);
+    resizeExact(divSum_, n);
     addPressureForces(ctx, w, invH_, divSum_.data());
     // dV_i/dt = V_i (∇·v)_i with (∇·v)_i = -φ_i S_i: the same sum as dU_i/dt = P_i φ_i V_i S_i,
     // so dU_i = -P_i dV_i holds exactly for the semi-discrete rates.

@@ -1,6 +1,7 @@
 #include "formulations/ydisph/YDISPH.hpp"
 
 #include "core/FieldNames.hpp"
+#include "core/ResizeExact.hpp"
 #include "formulations/common/EosEvaluation.hpp"
 #include "formulations/common/GradH.hpp"
 #include "formulations/common/KernelSum.hpp"
@@ -105,7 +106,7 @@ void YDISPH::computeState(StepContext& ctx) {
     double* P = p.scalar(field::pressure);
     double* c = p.scalar(field::soundSpeed);
     double* f = p.scalar(field::gradHFactor);
-    gamma_.resize(n);
+    resizeExact(gamma_, n);
     const auto& mat = p.materials();
     const double floor = settings_.pressureFloor;
     forEachParticleChecked(p, ctx.time, who, [&](std::size_t i) {
@@ -140,7 +141,7 @@ void YDISPH::computeState(StepContext& ctx) {
     }
     double* Pi = p.scalar(factorField);
     double* g = p.scalar(crossField);
-    divScale_.resize(n);
+    resizeExact(divScale_, n);
     for (std::size_t i = 0; i < n; ++i) {
         Pi[i] = P[i] / (y[i] * y[i]);
         // x_j f_ij = x_j - g_i Y_j (Hopkins 2013); for α = 1 this is Y_j f_i.
@@ -166,7 +167,7 @@ void YDISPH::computeRates(StepContext& ctx) {
     w.pi = p.scalar(factorField);
     w.g = p.scalar(crossField);
     w.xTilde = p.scalar(field::pressureVolume);
-    divSum_.resize(n);
+    resizeExact(divSum_, n);
     addPressureForces(ctx, w, invH_, divSum_.data());
     // dY/dt = Y (1 - Γ) ∇·v with the same ∇·v as the energy equation (dU/dt = -p ΔV ∇·v).
     const double* Y = p.scalar(field::pressureVolume);
@@ -181,8 +182,8 @@ double YDISPH::reconciliationResidual(StepContext& ctx) {
     const double* u = p.scalar(field::internalEnergy);
     const double* Y = p.scalar(field::pressureVolume);
     const auto& mat = p.materials();
-    rho_.resize(n);
-    pressure_.resize(n);
+    resizeExact(rho_, n);
+    resizeExact(pressure_, n);
     std::vector<double> r(n);
     forEachParticleChecked(p, lastTime_, who, [&](std::size_t i) {
         if (!(sum_[i] > 0) || !std::isfinite(sum_[i])) {
@@ -215,7 +216,7 @@ void YDISPH::afterUpdate(StepContext& ctx) {
     Particles& p = ctx.particles;
     const std::size_t n = p.size();
     // p from the time-integrated Y (positions and h are those of the last evaluation).
-    sum_.resize(n);
+    resizeExact(sum_, n);
     p.updateGhosts({field::pressureVolume});
     kernelSum(ctx, p.scalar(field::pressureVolume), invH_, sum_.data());
     int it = 0;

@@ -66,7 +66,7 @@ void LaminarViscosity::prepare(StepContext& ctx) {
 #pragma omp parallel
         {
             RowReader rows(ctx.pairs);
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(guided, 64)
             for (std::size_t i = 0; i < n; ++i) {
                 if (mat[i] != wall) continue;
                 double sumW = 0, sumV[3] = {0, 0, 0};

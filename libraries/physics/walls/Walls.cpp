@@ -79,7 +79,7 @@ void Walls::prepare(StepContext& ctx) {
 #pragma omp parallel
         {
             RowReader rows(ctx.pairs);
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(guided, 64)
             for (std::size_t w = 0; w < nw; ++w) {
                 const std::size_t i = walls_[w];
                 double sumW = 0, sumP = 0, sumHydro = 0;

@@ -1,5 +1,5 @@
 // The compact pair list: rows survive encoding exactly (near and far entries, the ±32767 edge,
-// index 0 and the largest index), and a search whose images lie beyond 16-bit reach lists them.
+// index 0 and the largest index; plain and padded to the vector width), and a search whose images lie beyond 16-bit reach lists them.
 #include "NeighbourTestSupport.hpp"
 
 #include "neighbours/NeighbourList.hpp"
@@ -49,6 +49,14 @@ TEST(NeighbourList, RowsDecodeToTheIndicesEncoded) {
         near.insert(near.end(), far.begin(), far.end());
         auto got = read(i);
         ASSERT_EQ(std::vector<std::uint32_t>(got.begin(), got.end()), near) << "row " << i;
+        // The padded row: the same entries, then the filler up to a multiple of the vector
+        // width (an empty row stays empty: no candidate, nothing to pad).
+        const std::uint32_t filler = static_cast<std::uint32_t>(i) ^ 0x5a5a5a5au;
+        auto padded = read.padded(i, filler);
+        ASSERT_EQ(padded.size() % RowReader::simdWidth, 0u) << "row " << i;
+        ASSERT_LT(padded.size() - near.size(), RowReader::simdWidth) << "row " << i;
+        ASSERT_EQ(std::vector<std::uint32_t>(padded.begin(), padded.begin() + near.size()), near) << "row " << i;
+        for (std::size_t k = near.size(); k < padded.size(); ++k) ASSERT_EQ(padded[k], filler) << "row " << i;
         EXPECT_EQ(list.count(i), rows[i].size());
         EXPECT_EQ(list.farCount[i], farCount);
         // A far entry costs two words, a near one one.
