@@ -3,3 +3,6 @@ shizuku_library(Physics
           walls/Walls.cpp densityDiffusion/DensityDiffusion.cpp laminarViscosity/LaminarViscosity.cpp
           heating/Heating.cpp cooling/Cooling.cpp
   DEPENDS Shizuku::formulations)
+# sqrt without errno, so that the vectorised pair loops (densityDiffusion) vectorise (see
+# libraries/neighbours/CMakeLists.txt).
+target_compile_options(shizukuPhysics PRIVATE -fno-math-errno)

@@ -1,6 +1,8 @@
 // Results do not depend on the number of OpenMP threads, bit for bit, also while the neighbour
 // list is reused between rebuilds: the 2D square test (periodic, two densities) with each
-// formulation, 1 and 2 threads. (The Sod and shear-layer versions are in RestartTest.cpp.)
+// formulation, 1 and 2 threads, and the dam break with every free-surface effect (walls, δ-SPH,
+// artificial and laminar viscosity with no-slip walls). (The Sod and shear-layer versions are in
+// RestartTest.cpp.)
 #include "CaseFixture.hpp"
 
 #include "simulation/Checkpoint.hpp"
@@ -52,6 +54,38 @@ TEST_P(SquareTestThreads, StateIsIdenticalWithOneAndTwoThreads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formulations, SquareTestThreads, ::testing::Values("standardSPH", "disph", "volume"));
+
+Outcome runDamBreak(const CaseCopy& c, int threads, long steps) {
+    c.write("system/controlDict", fmt::format("endTime: 1\nwriteControl: none\nprogressInterval: 1000\n"
+                                              "maxSteps: {}\nthreads: {}\n",
+                                              steps, threads));
+    Case cs(c.dir());
+    Simulation sim(cs);
+    EXPECT_EQ(omp_get_max_threads(), threads);
+    sim.run();
+    return {stateHash(sim.particles()), sim.time(), sim.listBuilds()};
+}
+
+// The vectorised pair passes of the effects (δ-SPH gradient and diffusion, laminar viscosity)
+// and the walls sum over the same rows whatever thread takes them.
+TEST(DamBreakThreads, StateIsIdenticalWithOneAndTwoThreads) {
+    const int saved = omp_get_max_threads();
+    CaseCopy c(tutorial("freeSurface/damBreak"), "damBreak");
+    // dx = a/10: 200 water and about 500 wall particles.
+    c.replace("system/initDict", "spacing: 0.05", "spacing: 0.1");
+    c.replace("system/initDict", "thickness: 0.2", "thickness: 0.4");
+    c.write("constant/physics", c.read("constant/physics") +
+                                    "laminar: {type: laminarViscosity, nu: 1.0e-3, noSlip: wall}\n");
+    c.initialise();
+    const long steps = 40;
+    Outcome one = runDamBreak(c, 1, steps);
+    Outcome two = runDamBreak(c, 2, steps);
+    omp_set_num_threads(saved);
+    EXPECT_EQ(one.hash, two.hash) << "the state after " << steps << " steps depends on the thread count";
+    EXPECT_EQ(one.time, two.time);
+    EXPECT_EQ(one.builds, two.builds);
+    EXPECT_GT(one.time, 0.0);
+}
 
 } // namespace
 } // namespace shizuku::testing

@@ -20,7 +20,8 @@
 // The hottest passes (standard SPH forces, the shared pressure force) have their own loops with
 // scalar accumulators that the compiler vectorises (`#pragma omp simd`): there a candidate
 // beyond support needs no test, its kernel terms are exactly zero, and only the signal velocity
-// is masked. `KernelFactors` gives them the per-particle constants.
+// is masked. `computeGradientNorm` gives them the per-particle constants and `candidate` the
+// geometry of one pair.
 #include "core/FieldNames.hpp"
 #include "core/ResizeExact.hpp"
 #include "formulations/common/StepContext.hpp"
@@ -62,6 +63,60 @@ void computeGradientNorm(const std::vector<double>& invH, std::vector<double>& g
         if constexpr (D >= 2) invHD1 *= invH[i];
         if constexpr (D == 3) invHD1 *= invH[i];
         gradNorm[i] = kernels::norm<K, D>() * invHD1;
+    }
+}
+
+// A vectorised pair pass: forEachPaddedRow runs body(i, rows, frame) for each (active) real
+// particle i, OpenMP-parallel in guided blocks (see above); the body reads its row with
+// rows.padded(i, i) (candidates padded to the vector width with i itself) and sums over it in a
+// `#pragma omp simd` loop with scalar accumulators, taking each pair's geometry from `candidate`.
+// The frame holds what every pair needs: positions (unused components repeat the last), 1/H
+// and C/H^(D+1) of every particle. (The pressure force, the hottest loop, keeps its own copy of
+// these lines: written through forEachPaddedRow and `candidate` it measured 5-8 % slower in the
+// 2D and 3D boxes.)
+struct PairFrame {
+    const double* x[3];
+    const double* iH;
+    const double* gn;
+};
+
+// One candidate j of particle i: the separation x_i - x_j, r, 1/r (0 at r = 0, so that the
+// filler i adds exact zeros), q at both supports and the kernel gradients over r,
+// ∇_i W(h) = dW * dx, exactly zero beyond each support.
+struct Candidate {
+    double dx[3];
+    double r, invr, ui, uj, dWi, dWj;
+};
+template <class K, int D>
+inline Candidate candidate(const PairFrame& f, const double (&xi)[3], double invHi, double gni, std::uint32_t j) {
+    Candidate c;
+    c.dx[0] = xi[0] - f.x[0][j];
+    c.dx[1] = D > 1 ? xi[1] - f.x[1][j] : 0.0;
+    c.dx[2] = D > 2 ? xi[2] - f.x[2][j] : 0.0;
+    const double r2 = c.dx[0] * c.dx[0] + c.dx[1] * c.dx[1] + c.dx[2] * c.dx[2];
+    c.r = std::sqrt(r2);
+    c.invr = r2 > 0 ? 1.0 / c.r : 0.0;
+    c.ui = c.r * invHi;
+    c.uj = c.r * f.iH[j];
+    c.dWi = gni * kernels::shapeDF<K, D>(c.ui) * c.invr;
+    c.dWj = f.gn[j] * kernels::shapeDF<K, D>(c.uj) * c.invr;
+    return c;
+}
+
+template <class K, int D, class Body>
+void forEachPaddedRow(const StepContext& ctx, const std::vector<double>& invH, Body&& body) {
+    std::vector<double> gradNorm;
+    computeGradientNorm<K, D>(invH, gradNorm);
+    PairFrame frame;
+    for (int k = 0; k < 3; ++k) frame.x[k] = ctx.particles.component(field::position, std::min(k, D - 1));
+    frame.iH = invH.data();
+    frame.gn = gradNorm.data();
+    const std::size_t count = ctx.activeCount();
+#pragma omp parallel
+    {
+        RowReader rows(ctx.pairs);
+#pragma omp for schedule(guided, 256)
+        for (std::size_t slot = 0; slot < count; ++slot) body(ctx.activeIndex(slot), rows, frame);
     }
 }
 

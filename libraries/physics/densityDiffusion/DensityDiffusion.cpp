@@ -1,6 +1,7 @@
 #include "physics/densityDiffusion/DensityDiffusion.hpp"
 
 #include "core/FieldNames.hpp"
+#include "core/ResizeExact.hpp"
 #include "formulations/common/PairLoop.hpp"
 
 #include <fmt/format.h>
@@ -80,43 +81,92 @@ void DensityDiffusion::prepare(StepContext& ctx) {
     resolve(ctx);
     if (!renormalised_) return;
     Particles& p = ctx.particles;
+    computeInverseSupport(p, ctx.supportRatio(), invH_);
+    fillPairData(p);
+    double* G[3] = {p.component(gradientField, 0), p.component(gradientField, 1), p.component(gradientField, 2)};
+    withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() { gradientPass<K, D>(ctx, G); });
+}
+
+// Per particle (real and ghost), so that the pair loops have neither a division nor a test:
+// H, m/ρ, and 1 or 0 for a material that takes part or not.
+void DensityDiffusion::fillPairData(const Particles& p) {
     const auto& mat = p.materials();
     const char* on = active_.data();
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
     const double* rho = p.scalar(field::density);
-    double* G[3] = {p.component(gradientField, 0), p.component(gradientField, 1), p.component(gradientField, 2)};
-    withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
-        struct Acc { double M[D][D]; double b[D]; };
-        forEachPair<K, D, Acc>(
-            ctx, invH_,
-            [&](Acc& acc, const Pair<D>& pr) {
-                if (!on[mat[pr.i]] || !on[mat[pr.j]]) return;
-                // ∇_i W = dWi (x_i - x_j): M_ab = Σ V_j (∇_i W)_a (x_j - x_i)_b, b = Σ V_j (ρ_j - ρ_i) ∇_i W
-                const double w = m[pr.j] / rho[pr.j] * pr.dWi;
-                const double drho = rho[pr.j] - rho[pr.i];
-                for (int a = 0; a < D; ++a) {
-                    acc.b[a] += w * drho * pr.dx[a];
-                    for (int b = 0; b < D; ++b) acc.M[a][b] -= w * pr.dx[a] * pr.dx[b];
-                }
-            },
-            [&](std::size_t i, const Acc& acc) {
-                double x[D];
-                if (!solveSmall<D>(acc.M, acc.b, x)) {
-                    for (int a = 0; a < D; ++a) x[a] = acc.b[a];
-                }
-                for (int a = 0; a < D; ++a) G[a][i] = x[a];
-            });
+    const std::size_t total = p.total();
+    resizeExact(support_, total);
+    resizeExact(volumeOverRho_, total);
+    resizeExact(takesPart_, total);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < total; ++k) {
+        support_[k] = 1.0 / invH_[k];
+        volumeOverRho_[k] = m[k] / rho[k];
+        takesPart_[k] = on[mat[k]] ? 1.0 : 0.0;
+    }
+}
+
+// Antuono's G_i = L_i b_i with M_ab = Σ V_j (∇_i W)_a (x_j - x_i)_b (L = M⁻¹) and
+// b = Σ V_j (ρ_j - ρ_i) ∇_i W, ∇_i W = dWi (x_i - x_j), vectorised (PairLoop.hpp, `candidate`).
+template <class K, int D>
+void DensityDiffusion::gradientPass(const StepContext& ctx, double* const (&G)[3]) const {
+    const double* rho = ctx.particles.scalar(field::density);
+    const double* vr = volumeOverRho_.data();
+    const double* part = takesPart_.data();
+    forEachPaddedRow<K, D>(ctx, invH_, [&](std::size_t i, RowReader& rows, const PairFrame& f) {
+        if (part[i] == 0) { // no pair of i takes part: M = 0, b = 0, and G = b
+            for (int a = 0; a < D; ++a) G[a][i] = 0;
+            return;
+        }
+        const std::span<const std::uint32_t> row = rows.padded(i, static_cast<std::uint32_t>(i));
+        const std::uint32_t* idx = row.data();
+        const std::size_t count = row.size();
+        const double xi[3] = {f.x[0][i], f.x[1][i], f.x[2][i]};
+        const double invHi = f.iH[i], gni = f.gn[i], rhoI = rho[i];
+        double m00 = 0, m01 = 0, m02 = 0, m10 = 0, m11 = 0, m12 = 0, m20 = 0, m21 = 0, m22 = 0;
+        double b0 = 0, b1 = 0, b2 = 0;
+#pragma omp simd reduction(+ : m00, m01, m02, m10, m11, m12, m20, m21, m22, b0, b1, b2)
+        for (std::size_t s = 0; s < count; ++s) {
+            const std::uint32_t j = idx[s];
+            const Candidate q = candidate<K, D>(f, xi, invHi, gni, j);
+            const double w = part[j] * vr[j] * q.dWi;
+            const double wd = w * (rho[j] - rhoI);
+            const double* dx = q.dx;
+            b0 += wd * dx[0];
+            m00 -= w * dx[0] * dx[0];
+            if constexpr (D > 1) {
+                b1 += wd * dx[1];
+                m01 -= w * dx[0] * dx[1];
+                m10 -= w * dx[1] * dx[0];
+                m11 -= w * dx[1] * dx[1];
+            }
+            if constexpr (D > 2) {
+                b2 += wd * dx[2];
+                m02 -= w * dx[0] * dx[2];
+                m12 -= w * dx[1] * dx[2];
+                m20 -= w * dx[2] * dx[0];
+                m21 -= w * dx[2] * dx[1];
+                m22 -= w * dx[2] * dx[2];
+            }
+        }
+        const double all[3][3] = {{m00, m01, m02}, {m10, m11, m12}, {m20, m21, m22}};
+        const double ball[3] = {b0, b1, b2};
+        double M[D][D], bv[D], g[D];
+        for (int a = 0; a < D; ++a) {
+            bv[a] = ball[a];
+            for (int c = 0; c < D; ++c) M[a][c] = all[a][c];
+        }
+        if (!solveSmall<D>(M, bv, g)) {
+            for (int a = 0; a < D; ++a) g[a] = bv[a];
+        }
+        for (int a = 0; a < D; ++a) G[a][i] = g[a];
     });
 }
 
 void DensityDiffusion::addRates(StepContext& ctx) {
     resolve(ctx);
     Particles& p = ctx.particles;
-    const auto& mat = p.materials();
-    const char* on = active_.data();
     computeInverseSupport(p, ctx.supportRatio(), invH_);
-    const double* m = p.scalar(field::mass);
     const double* rho = p.scalar(field::density);
     const double* c = p.scalar(field::soundSpeed);
     const double* V = p.scalar(field::volume);
@@ -125,29 +175,49 @@ void DensityDiffusion::addRates(StepContext& ctx) {
     if (renormalised_) {
         for (int k = 0; k < p.dim(); ++k) G[k] = p.component(gradientField, k);
     }
-    const double* invH = invH_.data();
-    // The papers' h is half the kernel support (their kernels reach 2h): h_ij = (H_i + H_j) / 4.
+    fillPairData(p);
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
-        struct Acc { double d; };
-        forEachPair<K, D, Acc>(
-            ctx, invH_,
-            [&](Acc& acc, const Pair<D>& pr) {
-                const std::size_t i = pr.i, j = pr.j;
-                if (!on[mat[i]] || !on[mat[j]]) return;
-                // ψ_ij · ∇_i W_ij with the pair-mean gradient g (x_i - x_j), g = (dWi + dWj)/2:
-                // the first term gives -2 (ρ_j - ρ_i) g, the correction -(G_i + G_j) · (x_i - x_j) g.
-                const double g = 0.5 * (pr.dWi + pr.dWj);
-                double psi = -2.0 * (rho[j] - rho[i]);
-                if (renormalised_) {
-                    for (int k = 0; k < D; ++k) psi -= (G[k][i] + G[k][j]) * pr.dx[k];
-                }
-                const double h = 0.25 * (1.0 / invH[i] + 1.0 / invH[j]);
-                acc.d += h * 0.5 * (c[i] + c[j]) * psi * g * m[j] / rho[j];
-            },
-            [&](std::size_t i, const Acc& acc) {
-                // dV/dt = d(m/ρ)/dt = -(V/ρ) dρ/dt
-                dV[i] -= V[i] / rho[i] * delta_ * acc.d;
-            });
+        if (renormalised_) diffusionPass<K, D, true>(ctx, G, rho, c, V, dV);
+        else diffusionPass<K, D, false>(ctx, G, rho, c, V, dV);
+    });
+}
+
+// The pair loop of addRates, vectorised (PairLoop.hpp, `candidate`): ψ_ij · ∇_i W_ij with the
+// pair-mean gradient g (x_i - x_j), g = (dWi + dWj)/2: the first term gives -2 (ρ_j - ρ_i) g,
+// the correction -(G_i + G_j) · (x_i - x_j) g. The papers' h is half the kernel support (their
+// kernels reach 2h): h_ij = (H_i + H_j) / 4. Pairs with a particle that does not take part add
+// zero (i: the row is skipped; j: times 0).
+template <class K, int D, bool Renormalised>
+void DensityDiffusion::diffusionPass(const StepContext& ctx, const double* const (&G)[3], const double* rho,
+                                     const double* c, const double* V, double* dV) const {
+    const double* H = support_.data();
+    const double* vr = volumeOverRho_.data();
+    const double* part = takesPart_.data();
+    const double* g3[3] = {G[0], G[D > 1 ? 1 : 0], G[D > 2 ? 2 : 0]};
+    forEachPaddedRow<K, D>(ctx, invH_, [&](std::size_t i, RowReader& rows, const PairFrame& f) {
+        if (part[i] == 0) return;
+        const std::span<const std::uint32_t> row = rows.padded(i, static_cast<std::uint32_t>(i));
+        const std::uint32_t* idx = row.data();
+        const std::size_t count = row.size();
+        const double xi[3] = {f.x[0][i], f.x[1][i], f.x[2][i]};
+        const double invHi = f.iH[i], gni = f.gn[i], rhoI = rho[i], cI = c[i], Hi = H[i];
+        const double gI[3] = {Renormalised ? g3[0][i] : 0.0, Renormalised && D > 1 ? g3[1][i] : 0.0,
+                              Renormalised && D > 2 ? g3[2][i] : 0.0};
+        double d = 0;
+#pragma omp simd reduction(+ : d)
+        for (std::size_t s = 0; s < count; ++s) {
+            const std::uint32_t j = idx[s];
+            const Candidate q = candidate<K, D>(f, xi, invHi, gni, j);
+            const double g = 0.5 * (q.dWi + q.dWj);
+            double psi = -2.0 * (rho[j] - rhoI);
+            if constexpr (Renormalised) {
+                for (int k = 0; k < D; ++k) psi -= (gI[k] + g3[k][j]) * q.dx[k];
+            }
+            const double h = 0.25 * (Hi + H[j]);
+            d += part[j] * (h * 0.5 * (cI + c[j]) * psi * g * vr[j]);
+        }
+        // dV/dt = d(m/ρ)/dt = -(V/ρ) dρ/dt
+        dV[i] -= V[i] / rho[i] * delta_ * d;
     });
 }
 

@@ -38,6 +38,11 @@ public:
 
 private:
     void resolve(const StepContext& ctx);
+    void fillPairData(const Particles& p);
+    template <class K, int D> void gradientPass(const StepContext& ctx, double* const (&G)[3]) const;
+    template <class K, int D, bool Renormalised>
+    void diffusionPass(const StepContext& ctx, const double* const (&G)[3], const double* rho, const double* c,
+                       const double* V, double* dV) const;
 
     double delta_;
     bool renormalised_;
@@ -45,6 +50,7 @@ private:
     std::vector<char> active_;               // per material index: takes part
     Dictionary where_;
     std::vector<double> invH_;
+    std::vector<double> support_, volumeOverRho_, takesPart_; // per particle, for the pair loop
 };
 
 } // namespace shizuku

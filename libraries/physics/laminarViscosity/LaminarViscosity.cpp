@@ -88,46 +88,70 @@ void LaminarViscosity::prepare(StepContext& ctx) {
     });
 }
 
-void LaminarViscosity::addRates(StepContext& ctx) {
-    resolve(ctx);
+namespace {
+
+// The pair loop of addRates, vectorised (PairLoop.hpp, `candidate`; the filler i adds zeros, its
+// kernel gradient being 0): Morris et al. (1997),
+//   a_i += Σ_j m_j ν (ρ_i + ρ_j) / (ρ_i ρ_j) F_ij (w_i - w_j),  F = r·∇W̄ / (r² + 0.01 h̄²),
+// with ∇W̄ = g (x_i - x_j), g = (dWi + dWj)/2, so r·∇W̄ = g r²; du_i/dt -= ½ Σ_j (same) |w_i - w_j|².
+// With no-slip walls, wall particles are held in place (walls zeroes their rates): their rows are
+// skipped.
+template <class K, int D, bool NoSlip>
+void laminarPass(const StepContext& ctx, const std::vector<double>& invH, double nu, int wall,
+                 const double* const (&w)[3]) {
     Particles& p = ctx.particles;
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
     const double* rho = p.scalar(field::density);
     const double* h = p.scalar(field::smoothingLength);
     const auto& mat = p.materials();
+    double* dudt = p.scalar(field::energyRate);
+    double* acc[3] = {p.component(field::acceleration, 0), p.component(field::acceleration, 1),
+                      p.component(field::acceleration, 2)};
+    const double* wv[3] = {w[0], w[std::min(1, D - 1)], w[std::min(2, D - 1)]};
+    forEachPaddedRow<K, D>(ctx, invH, [&](std::size_t i, RowReader& rows, const PairFrame& f) {
+        if (NoSlip && mat[i] == wall) return;
+        const std::span<const std::uint32_t> row = rows.padded(i, static_cast<std::uint32_t>(i));
+        const std::uint32_t* idx = row.data();
+        const std::size_t count = row.size();
+        const double xi[3] = {f.x[0][i], f.x[1][i], f.x[2][i]}, wi[3] = {wv[0][i], wv[1][i], wv[2][i]};
+        const double invHi = f.iH[i], gni = f.gn[i], rhoI = rho[i], hI = h[i];
+        double ax = 0, ay = 0, az = 0, du = 0;
+#pragma omp simd reduction(+ : ax, ay, az, du)
+        for (std::size_t s = 0; s < count; ++s) {
+            const std::uint32_t j = idx[s];
+            const Candidate q = candidate<K, D>(f, xi, invHi, gni, j);
+            const double hbar = 0.5 * (hI + h[j]);
+            const double r2 = q.r * q.r;
+            const double g = 0.5 * (q.dWi + q.dWj);
+            const double F = g * r2 / (r2 + 0.01 * hbar * hbar);
+            const double c = m[j] * nu * (rhoI + rho[j]) / (rhoI * rho[j]) * F;
+            const double dvx = wi[0] - wv[0][j];
+            const double dvy = D > 1 ? wi[1] - wv[1][j] : 0.0;
+            const double dvz = D > 2 ? wi[2] - wv[2][j] : 0.0;
+            ax += c * dvx;
+            ay += c * dvy;
+            az += c * dvz;
+            du -= 0.5 * c * (dvx * dvx + dvy * dvy + dvz * dvz);
+        }
+        acc[0][i] += ax;
+        if constexpr (D > 1) acc[1][i] += ay;
+        if constexpr (D > 2) acc[2][i] += az;
+        dudt[i] += du;
+    });
+}
+
+} // namespace
+
+void LaminarViscosity::addRates(StepContext& ctx) {
+    resolve(ctx);
+    Particles& p = ctx.particles;
+    computeInverseSupport(p, ctx.supportRatio(), invH_);
     const bool noSlip = wallMaterial_ >= 0;
     const char* velocityName = noSlip ? viscousVelocity : field::velocity;
     const double* w[3] = {p.component(velocityName, 0), p.component(velocityName, 1), p.component(velocityName, 2)};
-    double* dudt = p.scalar(field::energyRate);
-    double* a[3] = {p.component(field::acceleration, 0), p.component(field::acceleration, 1),
-                    p.component(field::acceleration, 2)};
-    const double nu = nu_;
-    const int wall = wallMaterial_;
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
-        struct Acc { double a[D]; double du; };
-        forEachPair<K, D, Acc>(
-            ctx, invH_,
-            [&](Acc& acc, const Pair<D>& pr) {
-                // Wall particles are held in place (walls zeroes their rates): skip their sums.
-                if (noSlip && mat[pr.i] == wall) return;
-                const double hbar = 0.5 * (h[pr.i] + h[pr.j]);
-                const double r2 = pr.r * pr.r;
-                const double g = 0.5 * (pr.dWi + pr.dWj); // ∇W̄ = g · dx, so r·∇W̄ = g r²
-                const double F = g * r2 / (r2 + 0.01 * hbar * hbar);
-                const double c = m[pr.j] * nu * (rho[pr.i] + rho[pr.j]) / (rho[pr.i] * rho[pr.j]) * F;
-                double v2 = 0;
-                for (int k = 0; k < D; ++k) {
-                    const double dv = w[k][pr.i] - w[k][pr.j];
-                    acc.a[k] += c * dv;
-                    v2 += dv * dv;
-                }
-                acc.du -= 0.5 * c * v2;
-            },
-            [&](std::size_t i, const Acc& acc) {
-                for (int k = 0; k < D; ++k) a[k][i] += acc.a[k];
-                dudt[i] += acc.du;
-            });
+        if (noSlip) laminarPass<K, D, true>(ctx, invH_, nu_, wallMaterial_, w);
+        else laminarPass<K, D, false>(ctx, invH_, nu_, wallMaterial_, w);
     });
 }
 
