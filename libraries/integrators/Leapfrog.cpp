@@ -58,30 +58,27 @@ public:
         // parallel region per half step, not one per component: each region wakes the threads,
         // which costs more than these loops' work at a few 10⁴ particles per thread. The loops
         // touch disjoint arrays, so they need no barrier between them (nowait).
+        struct Scalar {
+            double* y;
+            double* yh;
+            const double* r;
+        };
         double* x[3] = {};
         double* v[3] = {};
         double* vh[3] = {};
         const double* a[3] = {};
-        auto fetch = [&]() { // pointers again after rates(), which may re-sort the particles
+        std::vector<Scalar> ys;
+        auto fetch = [&]() { // again after rates(), which may re-sort the particles
             for (int k = 0; k < D; ++k) {
                 x[k] = p.component(field::position, k);
                 v[k] = p.component(field::velocity, k);
                 vh[k] = p.component(halfVelocity, k);
                 a[k] = p.component(field::acceleration, k);
             }
-        };
-        struct Scalar {
-            double* y;
-            double* yh;
-            const double* r;
-        };
-        std::vector<Scalar> ys;
-        auto fetchScalars = [&]() {
             ys.clear();
             for (const auto& e : scalars) ys.push_back({p.scalar(e.value), p.scalar(halfName(e.value)), p.scalar(e.rate)});
         };
         fetch();
-        fetchScalars();
 #pragma omp parallel
         {
             for (int k = 0; k < D; ++k) {
@@ -102,7 +99,6 @@ public:
         }
         rates();
         fetch();
-        fetchScalars();
         const std::size_t m = p.size();
 #pragma omp parallel
         {

@@ -94,6 +94,21 @@ std::string writeDump(const Particles& p, const NeighbourList& pairs, std::size_
     }
 }
 
+// The first i in [begin, end) with bad(i), or `none`: a vectorised count first (a clean range,
+// the usual case, costs one branch-free pass), the index only where the count is not zero.
+// `bad` by value: taken by reference, GCC read the arrays through vector gathers instead of
+// contiguous loads (the watchdog went from 15 to 65-85 ns per particle-step in the 2D box).
+template <class Bad> std::size_t firstWhere(std::size_t begin, std::size_t end, Bad bad) {
+    std::size_t count = 0;
+#pragma omp simd reduction(+ : count)
+    for (std::size_t i = begin; i < end; ++i) count += bad(i);
+    if (count == 0) return none;
+    for (std::size_t i = begin; i < end; ++i) {
+        if (bad(i)) return i;
+    }
+    return none;
+}
+
 [[noreturn]] void stop(const Particles& p, const NeighbourList& pairs, std::size_t bad, std::uint64_t step,
                        double time, const std::string& what, const fs::path& crashDir) {
     std::string dump = writeDump(p, pairs, bad, step, time, what, crashDir);
@@ -120,11 +135,11 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
     const double* h = p.scalar(field::smoothingLength);
     const double* u = p.scalar(field::internalEnergy);
     const double* c = p.has(field::soundSpeed) ? p.scalar(field::soundSpeed) : nullptr;
+    auto unphysical = [=](std::size_t i) { return !(rho[i] > 0) || !(h[i] > 0) || u[i] < 0 || (c && c[i] < 0); };
     // One parallel region for the whole check (it runs twice a step: one region per column cost
     // more in thread wake-ups than the scan itself). Each thread scans its own contiguous range
-    // of every column with a vectorised count and looks for the index only where the count is
-    // not zero; the first bad index per column is a min over threads, so the particle named is
-    // the same for any thread count.
+    // of every column (firstWhere); the first bad index per column is a min over threads, so the
+    // particle named is the same for any thread count.
     const std::size_t nColumns = columns.size();
     std::vector<std::size_t> firstBad(nColumns + 1, none); // the last entry: values no state has
 #pragma omp parallel
@@ -135,28 +150,9 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
         std::vector<std::size_t> mine(nColumns + 1, none);
         for (std::size_t col = 0; col < nColumns; ++col) {
             const double* x = columns[col];
-            std::size_t nonFinite = 0;
-#pragma omp simd reduction(+ : nonFinite)
-            for (std::size_t i = begin; i < end; ++i) nonFinite += !std::isfinite(x[i]);
-            if (nonFinite == 0) continue;
-            for (std::size_t i = begin; i < end; ++i) {
-                if (!std::isfinite(x[i])) {
-                    mine[col] = i;
-                    break;
-                }
-            }
+            mine[col] = firstWhere(begin, end, [x](std::size_t i) { return !std::isfinite(x[i]); });
         }
-        std::size_t odd = 0;
-#pragma omp simd reduction(+ : odd)
-        for (std::size_t i = begin; i < end; ++i) odd += !(rho[i] > 0) || !(h[i] > 0) || u[i] < 0 || (c && c[i] < 0);
-        if (odd) {
-            for (std::size_t i = begin; i < end; ++i) {
-                if (!(rho[i] > 0) || !(h[i] > 0) || u[i] < 0 || (c && c[i] < 0)) {
-                    mine[nColumns] = i;
-                    break;
-                }
-            }
-        }
+        mine[nColumns] = firstWhere(begin, end, unphysical);
 #pragma omp critical(shizukuWatchdog)
         for (std::size_t col = 0; col <= nColumns; ++col) firstBad[col] = std::min(firstBad[col], mine[col]);
     }
@@ -169,21 +165,13 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
         }
     }
     // Then values no physical state has.
-    const std::size_t firstOdd = firstBad[nColumns];
-    for (std::size_t i = firstOdd; i < n && bad == none; ++i) {
-        if (!(rho[i] > 0)) {
-            bad = i;
-            why = "non-positive density";
-        } else if (!(h[i] > 0)) {
-            bad = i;
-            why = "non-positive smoothing length";
-        } else if (u[i] < 0) {
-            bad = i;
-            why = "negative internal energy";
-        } else if (c && c[i] < 0) {
-            bad = i;
-            why = "negative sound speed";
-        }
+    const std::size_t odd = firstBad[nColumns];
+    if (bad == none && odd != none) {
+        bad = odd;
+        why = !(rho[odd] > 0) ? "non-positive density"
+              : !(h[odd] > 0) ? "non-positive smoothing length"
+              : u[odd] < 0    ? "negative internal energy"
+                              : "negative sound speed";
     }
     if (bad == none) return;
     stop(p, pairs, bad, step, time, fmt::format("after {}: {}", stage, why), crashDir);

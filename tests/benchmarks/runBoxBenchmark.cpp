@@ -70,7 +70,7 @@ struct Result {
 // little unless one knows which core it ran on.
 struct RunSpec {
     int threads = 1;
-    int cpu = -1;
+    int cpu = -1; // only for threads = 1
 };
 
 // Pins the calling thread to `cpu` for the lifetime of the object (nothing when cpu < 0).
@@ -120,7 +120,7 @@ std::vector<Result> measure(const std::filesystem::path& dir, const std::vector<
     for (int k = 0; k < repeat; ++k) {
         for (std::size_t t = 0; t < nt; ++t) {
             omp_set_num_threads(runs[t].threads);
-            const PinnedTo pin(runs[t].threads == 1 ? runs[t].cpu : -1);
+            const PinnedTo pin(runs[t].cpu);
             const StageTimers before = sim.timers();
             const std::uint64_t pairs0 = sim.pairCount(), builds0 = sim.listBuilds();
             const double t0 = wallSeconds();
@@ -144,7 +144,7 @@ std::vector<Result> measure(const std::filesystem::path& dir, const std::vector<
     for (std::size_t t = 0; t < nt; ++t) {
         Result& r = results[t];
         r.threads = runs[t].threads;
-        r.cpu = runs[t].threads == 1 ? runs[t].cpu : -1;
+        r.cpu = runs[t].cpu;
         r.particles = sim.particles().size();
         r.cpuNsPerStep = median(cpu[t]);
         r.nsPerStep = median(per[t]);
@@ -162,18 +162,24 @@ std::vector<Result> measure(const std::filesystem::path& dir, const std::vector<
     return results;
 }
 
+// The stages the "density + force" counts: h solve (density), EOS, force pass.
+double densityForce(const Result& r) {
+    double sum = 0;
+    for (const auto& [stage, ns] : r.stage) {
+        if (stage == "smoothing length" || stage == "state (EOS)" || stage == "forces") sum += ns;
+    }
+    return sum;
+}
+
 void printResult(const Result& r) {
     fmt::print("{:>7} {:>10} {:>10.1f} {:>10.1f} {:>12.4g} {:>8.1f} {:>8.1f} {:>9.3f} {:>8.0f} {:>8.0f} {:>8.0f} {:>8.0f} {:>8.0f} "
                "{:>8.0f}\n",
-               r.cpu >= 0 ? fmt::format("1@cpu{}", r.cpu) : fmt::format("{}", r.threads), r.particles, r.nsPerStep, r.cpuNsPerStep, r.pairsPerSecond, r.neighbours, r.candidates,
+               r.cpu >= 0 ? fmt::format("1@cpu{}", r.cpu) : fmt::format("{}", r.threads), r.particles, r.nsPerStep,
+               r.cpuNsPerStep, r.pairsPerSecond, r.neighbours, r.candidates,
                r.builds, r.fieldBytes, r.listBytes, r.searchBytes, r.scratchBytes,
                r.fieldBytes + r.listBytes + r.searchBytes + r.scratchBytes, r.residentBytes);
-    double densityForce = 0;
-    for (const auto& [stage, ns] : r.stage) {
-        fmt::print("    {:<22} {:>8.1f} ns/particle/step\n", stage, ns);
-        if (stage == "smoothing length" || stage == "state (EOS)" || stage == "forces") densityForce += ns;
-    }
-    fmt::print("    {:<22} {:>8.1f} ns/particle/step\n", "= density + force", densityForce);
+    for (const auto& [stage, ns] : r.stage) fmt::print("    {:<22} {:>8.1f} ns/particle/step\n", stage, ns);
+    fmt::print("    {:<22} {:>8.1f} ns/particle/step\n", "= density + force", densityForce(r));
 }
 
 void printHeader() {
@@ -307,9 +313,6 @@ int main(int argc, char** argv) {
     std::vector<double> paired;
     const std::vector<Result> results = measure(dir, runs, steps, repeat, &paired);
     for (const Result& r : results) printResult(r);
-    auto densityForce = [](const Result& r) {
-        return r.stage.at("smoothing length") + r.stage.at("state (EOS)") + r.stage.at("forces");
-    };
     const Result& last = results.back();
     if (results.size() > 1 && !pin) {
         std::sort(paired.begin(), paired.end());

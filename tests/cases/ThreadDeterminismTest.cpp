@@ -20,10 +20,11 @@ struct Outcome {
     std::uint64_t builds = 0;
 };
 
-Outcome runSquare(const CaseCopy& c, int threads, long steps) {
-    c.write("system/controlDict", fmt::format("endTime: 8\nwriteControl: none\nprogressInterval: 1000\n"
+// Runs the case for `steps` steps on `threads` threads (endTime only bounds the run).
+Outcome runSteps(const CaseCopy& c, int threads, long steps, double endTime) {
+    c.write("system/controlDict", fmt::format("endTime: {}\nwriteControl: none\nprogressInterval: 1000\n"
                                               "maxSteps: {}\nthreads: {}\n",
-                                              steps, threads));
+                                              endTime, steps, threads));
     Case cs(c.dir());
     Simulation sim(cs);
     EXPECT_EQ(omp_get_max_threads(), threads);
@@ -42,8 +43,8 @@ TEST_P(SquareTestThreads, StateIsIdenticalWithOneAndTwoThreads) {
     c.replace("system/sphSchemes", "formulation: {type: disph}", fmt::format("formulation: {{type: {}}}", GetParam()));
     c.initialise();
     const long steps = 30;
-    Outcome one = runSquare(c, 1, steps);
-    Outcome two = runSquare(c, 2, steps);
+    Outcome one = runSteps(c, 1, steps, 8);
+    Outcome two = runSteps(c, 2, steps, 8);
     omp_set_num_threads(saved);
     EXPECT_EQ(one.hash, two.hash) << "the state after " << steps << " steps depends on the thread count";
     EXPECT_EQ(one.time, two.time);
@@ -54,17 +55,6 @@ TEST_P(SquareTestThreads, StateIsIdenticalWithOneAndTwoThreads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formulations, SquareTestThreads, ::testing::Values("standardSPH", "disph", "volume"));
-
-Outcome runDamBreak(const CaseCopy& c, int threads, long steps) {
-    c.write("system/controlDict", fmt::format("endTime: 1\nwriteControl: none\nprogressInterval: 1000\n"
-                                              "maxSteps: {}\nthreads: {}\n",
-                                              steps, threads));
-    Case cs(c.dir());
-    Simulation sim(cs);
-    EXPECT_EQ(omp_get_max_threads(), threads);
-    sim.run();
-    return {stateHash(sim.particles()), sim.time(), sim.listBuilds()};
-}
 
 // The vectorised pair passes of the effects (δ-SPH gradient and diffusion, laminar viscosity)
 // and the walls sum over the same rows whatever thread takes them.
@@ -78,8 +68,8 @@ TEST(DamBreakThreads, StateIsIdenticalWithOneAndTwoThreads) {
                                     "laminar: {type: laminarViscosity, nu: 1.0e-3, noSlip: wall}\n");
     c.initialise();
     const long steps = 40;
-    Outcome one = runDamBreak(c, 1, steps);
-    Outcome two = runDamBreak(c, 2, steps);
+    Outcome one = runSteps(c, 1, steps, 1);
+    Outcome two = runSteps(c, 2, steps, 1);
     omp_set_num_threads(saved);
     EXPECT_EQ(one.hash, two.hash) << "the state after " << steps << " steps depends on the thread count";
     EXPECT_EQ(one.time, two.time);

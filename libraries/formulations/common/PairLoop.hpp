@@ -66,10 +66,10 @@ void computeGradientNorm(const std::vector<double>& invH, std::vector<double>& g
     }
 }
 
-// A vectorised pair pass: forEachPaddedRow runs body(i, rows, frame) for each (active) real
-// particle i, OpenMP-parallel in guided blocks (see above); the body reads its row with
-// rows.padded(i, i) (candidates padded to the vector width with i itself) and sums over it in a
-// `#pragma omp simd` loop with scalar accumulators, taking each pair's geometry from `candidate`.
+// A vectorised pair pass: forEachPaddedRow runs body(i, row, frame) for each (active) real
+// particle i, OpenMP-parallel in guided blocks (see above), with the row of i padded to the
+// vector width with i itself (RowReader::padded); the body sums over it in a `#pragma omp simd`
+// loop with scalar accumulators, taking each pair's geometry from `candidate`.
 // The frame holds what every pair needs: positions (unused components repeat the last), 1/H
 // and C/H^(D+1) of every particle. (The pressure force, the hottest loop, keeps its own copy of
 // these lines: written through forEachPaddedRow and `candidate` it measured 5-8 % slower in the
@@ -116,7 +116,10 @@ void forEachPaddedRow(const StepContext& ctx, const std::vector<double>& invH, B
     {
         RowReader rows(ctx.pairs);
 #pragma omp for schedule(guided, 256)
-        for (std::size_t slot = 0; slot < count; ++slot) body(ctx.activeIndex(slot), rows, frame);
+        for (std::size_t slot = 0; slot < count; ++slot) {
+            const std::size_t i = ctx.activeIndex(slot);
+            body(i, rows.padded(i, static_cast<std::uint32_t>(i)), frame);
+        }
     }
 }
 

@@ -113,12 +113,11 @@ void DensityDiffusion::gradientPass(const StepContext& ctx, double* const (&G)[3
     const double* rho = ctx.particles.scalar(field::density);
     const double* vr = volumeOverRho_.data();
     const double* part = takesPart_.data();
-    forEachPaddedRow<K, D>(ctx, invH_, [&](std::size_t i, RowReader& rows, const PairFrame& f) {
+    forEachPaddedRow<K, D>(ctx, invH_, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
         if (part[i] == 0) { // no pair of i takes part: M = 0, b = 0, and G = b
             for (int a = 0; a < D; ++a) G[a][i] = 0;
             return;
         }
-        const std::span<const std::uint32_t> row = rows.padded(i, static_cast<std::uint32_t>(i));
         const std::uint32_t* idx = row.data();
         const std::size_t count = row.size();
         const double xi[3] = {f.x[0][i], f.x[1][i], f.x[2][i]};
@@ -175,6 +174,9 @@ void DensityDiffusion::addRates(StepContext& ctx) {
     if (renormalised_) {
         for (int k = 0; k < p.dim(); ++k) G[k] = p.component(gradientField, k);
     }
+    // Again, not the arrays of prepare(): effects listed after this one (walls) may have set
+    // densities in their prepare(), and m/ρ must be the current one (a streaming loop, cheap
+    // beside the pair pass).
     fillPairData(p);
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
         if (renormalised_) diffusionPass<K, D, true>(ctx, G, rho, c, V, dV);
@@ -194,9 +196,8 @@ void DensityDiffusion::diffusionPass(const StepContext& ctx, const double* const
     const double* vr = volumeOverRho_.data();
     const double* part = takesPart_.data();
     const double* g3[3] = {G[0], G[D > 1 ? 1 : 0], G[D > 2 ? 2 : 0]};
-    forEachPaddedRow<K, D>(ctx, invH_, [&](std::size_t i, RowReader& rows, const PairFrame& f) {
+    forEachPaddedRow<K, D>(ctx, invH_, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
         if (part[i] == 0) return;
-        const std::span<const std::uint32_t> row = rows.padded(i, static_cast<std::uint32_t>(i));
         const std::uint32_t* idx = row.data();
         const std::size_t count = row.size();
         const double xi[3] = {f.x[0][i], f.x[1][i], f.x[2][i]};

@@ -108,9 +108,8 @@ void laminarPass(const StepContext& ctx, const std::vector<double>& invH, double
     double* acc[3] = {p.component(field::acceleration, 0), p.component(field::acceleration, 1),
                       p.component(field::acceleration, 2)};
     const double* wv[3] = {w[0], w[std::min(1, D - 1)], w[std::min(2, D - 1)]};
-    forEachPaddedRow<K, D>(ctx, invH, [&](std::size_t i, RowReader& rows, const PairFrame& f) {
+    forEachPaddedRow<K, D>(ctx, invH, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
         if (NoSlip && mat[i] == wall) return;
-        const std::span<const std::uint32_t> row = rows.padded(i, static_cast<std::uint32_t>(i));
         const std::uint32_t* idx = row.data();
         const std::size_t count = row.size();
         const double xi[3] = {f.x[0][i], f.x[1][i], f.x[2][i]}, wi[3] = {wv[0][i], wv[1][i], wv[2][i]};
