@@ -189,33 +189,6 @@ void BlockTimeSteps::startCycle(Particles& p, double time, double until, const B
     ++cycles_;
 }
 
-namespace {
-// The arrays of a leapfrog kick, target = source + w rate: the velocity components and every
-// scalar (u, the evolved fields). Opening: the half-step values from the current ones; otherwise
-// the current values from the half-step ones.
-struct Kick {
-    double* target;
-    const double* source;
-    const double* rate;
-};
-
-std::vector<Kick> kicks(Particles& p, const std::vector<EvolvedField>& all, bool opening) {
-    using namespace leapfrog;
-    std::vector<Kick> out;
-    for (int k = 0; k < p.dim(); ++k) {
-        double* v = p.component(field::velocity, k);
-        double* vh = p.component(halfVelocity, k);
-        out.push_back({opening ? vh : v, opening ? v : vh, p.component(field::acceleration, k)});
-    }
-    for (const auto& e : all) {
-        double* y = p.scalar(e.value);
-        double* yh = p.scalar(halfName(e.value));
-        out.push_back({opening ? yh : y, opening ? y : yh, p.scalar(e.rate)});
-    }
-    return out;
-}
-} // namespace
-
 double BlockTimeSteps::advance(Particles& p, const std::vector<EvolvedField>& evolved, double& time, double until,
                                const BlockStepHost& host) {
     using namespace leapfrog;
@@ -377,7 +350,7 @@ void BlockTimeSteps::reassign(Particles& p, const std::vector<EvolvedField>& all
     }
     double nextEnd = static_cast<double>(cycleTicks);
     for (std::size_t i = 0; i < n; ++i) nextEnd = std::min(nextEnd, end[i]);
-    const std::vector<Kick> halves = kicks(p, all, true); // target: the half-step values
+    const std::vector<leapfrog::Kick> halves = leapfrog::kicks(p, all, true); // target: the half-step values
     // Woken particles end their step at the next sub-step boundary; their opening half kick was
     // for the longer step: take back the difference, (Δt_old - Δt_new)/2 times the rates.
     // Their predicted v and u are unchanged by this (v_{1/2} + (t - t_mid) a is v_0 + (t - t_0) a).
@@ -390,7 +363,7 @@ void BlockTimeSteps::reassign(Particles& p, const std::vector<EvolvedField>& all
         end[j] = nextEnd;
         const double dtNew = stepLength(begin[j], end[j]);
         const double back = 0.5 * (dtOld - dtNew);
-        for (const Kick& kick : halves) kick.target[j] -= back * kick.rate[j];
+        for (const leapfrog::Kick& kick : halves) kick.target[j] -= back * kick.rate[j];
         ++wakes_;
     }
 }

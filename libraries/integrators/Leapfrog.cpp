@@ -54,61 +54,37 @@ public:
         const int D = p.dim();
         auto scalars = leapfrog::scalars(evolved);
         const std::size_t n = p.size();
-        // Kick to t + dt/2, drift to t + dt, predict the end-of-step values for the rates. One
-        // parallel region per half step, not one per component: each region wakes the threads,
-        // which costs more than these loops' work at a few 10⁴ particles per thread. The loops
-        // touch disjoint arrays, so they need no barrier between them (nowait).
-        struct Scalar {
-            double* y;
-            double* yh;
-            const double* r;
-        };
+        // Kick to t + dt/2, drift to t + dt and predict the end-of-step values for the rates,
+        // fused per array (the first D kicks are the velocity components, which also drift):
+        // v_{1/2} = v + Δt/2 a, x += Δt v_{1/2}, v = v_{1/2} + Δt/2 a. One parallel region per
+        // half step, not one per array: each region wakes the threads, which costs more than these
+        // loops' work at a few 10⁴ particles per thread. The loops touch disjoint arrays, so they
+        // need no barrier between them (nowait).
+        const std::vector<leapfrog::Kick> opening = leapfrog::kicks(p, scalars, true);
         double* x[3] = {};
-        double* v[3] = {};
-        double* vh[3] = {};
-        const double* a[3] = {};
-        std::vector<Scalar> ys;
-        auto fetch = [&]() { // again after rates(), which may re-sort the particles
-            for (int k = 0; k < D; ++k) {
-                x[k] = p.component(field::position, k);
-                v[k] = p.component(field::velocity, k);
-                vh[k] = p.component(halfVelocity, k);
-                a[k] = p.component(field::acceleration, k);
-            }
-            ys.clear();
-            for (const auto& e : scalars) ys.push_back({p.scalar(e.value), p.scalar(halfName(e.value)), p.scalar(e.rate)});
-        };
-        fetch();
+        for (int k = 0; k < D; ++k) x[k] = p.component(field::position, k);
 #pragma omp parallel
         {
-            for (int k = 0; k < D; ++k) {
+            for (std::size_t e = 0; e < opening.size(); ++e) {
+                const leapfrog::Kick k = opening[e];
+                double* drift = e < static_cast<std::size_t>(D) ? x[e] : nullptr;
 #pragma omp for schedule(static) nowait
                 for (std::size_t i = 0; i < n; ++i) {
-                    vh[k][i] = v[k][i] + 0.5 * dt * a[k][i];
-                    x[k][i] += dt * vh[k][i];
-                    v[k][i] = vh[k][i] + 0.5 * dt * a[k][i];
-                }
-            }
-            for (const Scalar& e : ys) {
-#pragma omp for schedule(static) nowait
-                for (std::size_t i = 0; i < n; ++i) {
-                    e.yh[i] = e.y[i] + 0.5 * dt * e.r[i];
-                    e.y[i] = e.yh[i] + 0.5 * dt * e.r[i];
+                    const double half = k.source[i] + 0.5 * dt * k.rate[i];
+                    k.target[i] = half;
+                    if (drift) drift[i] += dt * half;
+                    k.source[i] = half + 0.5 * dt * k.rate[i];
                 }
             }
         }
-        rates();
-        fetch();
+        rates(); // may re-sort the particles: the closing kicks fetch their arrays again
         const std::size_t m = p.size();
+        const std::vector<leapfrog::Kick> closing = leapfrog::kicks(p, scalars, false);
 #pragma omp parallel
         {
-            for (int k = 0; k < D; ++k) {
+            for (const leapfrog::Kick& k : closing) {
 #pragma omp for schedule(static) nowait
-                for (std::size_t i = 0; i < m; ++i) v[k][i] = vh[k][i] + 0.5 * dt * a[k][i];
-            }
-            for (const Scalar& e : ys) {
-#pragma omp for schedule(static) nowait
-                for (std::size_t i = 0; i < m; ++i) e.y[i] = e.yh[i] + 0.5 * dt * e.r[i];
+                for (std::size_t i = 0; i < m; ++i) k.target[i] = k.source[i] + 0.5 * dt * k.rate[i];
             }
         }
     }

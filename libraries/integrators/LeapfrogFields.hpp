@@ -3,6 +3,7 @@
 // (Leapfrog.cpp) and its individual time steps (BlockTimeSteps.cpp): the half-step values
 // v_{n+1/2}, u_{n+1/2} and those of every evolved field.
 #include "core/FieldNames.hpp"
+#include "core/Particles.hpp"
 #include "formulations/common/StepContext.hpp"
 
 #include <string>
@@ -19,6 +20,30 @@ inline std::vector<EvolvedField> scalars(const std::vector<EvolvedField>& evolve
     std::vector<EvolvedField> all{{field::internalEnergy, field::energyRate}};
     all.insert(all.end(), evolved.begin(), evolved.end());
     return all;
+}
+
+// The arrays of a leapfrog kick, target = source + w rate: the velocity components (first, in
+// order) and every scalar of `all` (u, the evolved fields). Opening: the half-step values from
+// the current ones; otherwise the current values from the half-step ones.
+struct Kick {
+    double* target;
+    double* source;
+    const double* rate;
+};
+
+inline std::vector<Kick> kicks(Particles& p, const std::vector<EvolvedField>& all, bool opening) {
+    std::vector<Kick> out;
+    for (int k = 0; k < p.dim(); ++k) {
+        double* v = p.component(field::velocity, k);
+        double* vh = p.component(halfVelocity, k);
+        out.push_back({opening ? vh : v, opening ? v : vh, p.component(field::acceleration, k)});
+    }
+    for (const auto& e : all) {
+        double* y = p.scalar(e.value);
+        double* yh = p.scalar(halfName(e.value));
+        out.push_back({opening ? yh : y, opening ? y : yh, p.scalar(e.rate)});
+    }
+    return out;
 }
 
 } // namespace shizuku::leapfrog
