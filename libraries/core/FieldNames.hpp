@@ -1,6 +1,6 @@
 #pragma once
 // Names of the particle fields that more than one library uses. Fields that are written to VTK
-// carry the names ParaView users see (ARCHITECTURE.md, "Output and restart").
+// carry the names ParaView users see (doc/architecture.md, "Output and restart").
 namespace shizuku::field {
 inline constexpr const char* position = "Position";
 inline constexpr const char* velocity = "Velocity";

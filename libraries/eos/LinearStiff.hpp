@@ -1,5 +1,5 @@
 #pragma once
-// The note's stiff linearised EOS (SCIENCE.md section 1):
+// The note's stiff linearised EOS (doc/science.md §1):
 //   P = P0 (ρ - ρ0) for ρ >= ρ0,   P = 0 below (no tension: the fluid lets go instead).
 // P0 has units of pressure per density, i.e. it is c². The sound speed is sqrt(P0) everywhere,
 // also below ρ0 where P is flat: a flat branch would give c = 0 and an infinite time step for

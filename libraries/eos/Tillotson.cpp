@@ -11,7 +11,7 @@ namespace shizuku {
 
 namespace {
 
-// SCIENCE.md section 3, SI units. Order: rho0, a, b, A, B, u0, uiv, ucv, alpha, beta.
+// doc/science.md §3, SI units. Order: rho0, a, b, A, B, u0, uiv, ucv, alpha, beta.
 const std::map<std::string, TillotsonParameters>& materialTable() {
     static const std::map<std::string, TillotsonParameters> table = {
         {"granite", {2680, 0.5, 1.3, 1.8e10, 1.8e10, 1.6e7, 3.5e6, 1.8e7, 5, 5}},     // Benz 1986

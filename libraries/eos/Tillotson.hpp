@@ -1,5 +1,5 @@
 #pragma once
-// Tillotson EOS for rock, metal and ice (Melosh 1989 convention; SCIENCE.md section 3):
+// Tillotson EOS for rock, metal and ice (Melosh 1989 convention; doc/science.md §3):
 //   η = ρ/ρ0, μ = η - 1, ν = 1/η - 1, w = u/(u0 η²) + 1
 //   cold/compressed  Pc = (a + b/w) ρ u + A μ + B μ²                  if η >= 1 or u < u_iv
 //   hot/expanded     Pe = a ρ u + [b ρ u / w + A μ e^(-β ν)] e^(-α ν²)  if η < 1 and u > u_cv
@@ -26,7 +26,7 @@ struct TillotsonParameters {
     double rho0, a, b, A, B, u0, uiv, ucv, alpha, beta;
 };
 
-// The named sets of SCIENCE.md's table (SI units); nullptr for an unknown name.
+// The named sets of doc/science.md's table (§3) (SI units); nullptr for an unknown name.
 const TillotsonParameters* tillotsonMaterial(const std::string& name);
 std::vector<std::string> tillotsonMaterialNames();
 

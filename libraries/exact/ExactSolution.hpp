@@ -102,7 +102,7 @@ private:
     std::array<double, 3> centre_;
 };
 
-// The note's column at rest (SCIENCE.md section 1) with the linear EOS P = P0 (ρ - ρ0): at depth
+// The note's column at rest (doc/science.md §1) with the linear EOS P = P0 (ρ - ρ0): at depth
 // d below the free surface dP/dd = ρ g gives ρ = ρ0 exp(g d/P0), P = P0 ρ0 (exp(g d/P0) - 1).
 // Gravity is the vector g (|g| its strength, down along it); the surface is at height `surface`
 // along -ĝ, so d = surface + ĝ·x. Above the surface (d < 0): ρ0 and P = 0. Fields: Density,

@@ -56,7 +56,7 @@ using FormulationRegistry = Registry<Formulation>;
 FormulationRegistry& formulationRegistry();
 void linkFormulationsLibrary();
 
-// Fields every formulation needs and writes: the ones ARCHITECTURE.md lists for output.
+// Fields every formulation needs and writes: the ones doc/architecture.md lists for output ("Output and restart").
 void declareCommonFields(Particles& p);
 
 } // namespace shizuku

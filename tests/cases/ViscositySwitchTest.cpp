@@ -89,7 +89,7 @@ TEST(ViscositySwitch, SodWithTheSwitchRisesAtTheShockStaysLowAtRestAndMeetsTheBo
     sim.run();
     const Particles& p = sim.particles();
     RiemannExact exact({1, 0, 1}, {0.125, 0, 0.1}, 1.4, 0.0, std::make_pair(-1.0, 1.0));
-    const double shock = 1.752156 * sim.time(); // SCIENCE.md: shock speed
+    const double shock = 1.752156 * sim.time(); // doc/science.md §6: shock speed
     double alphaAtShock = 0, alphaAtRest = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const double xi = p.component(field::position, 0)[i];

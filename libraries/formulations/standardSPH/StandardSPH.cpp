@@ -66,7 +66,7 @@ void StandardSPH::computeRates(StepContext& ctx) {
 
 namespace {
 const bool registered = formulationRegistry().add(
-    {"standardSPH", "density-energy SPH with grad-h terms (SCIENCE.md 2.1)", {},
+    {"standardSPH", "density-energy SPH with grad-h terms (doc/science.md §2.1)", {},
      [](const Params&) { return std::make_unique<StandardSPH>(); }});
 } // namespace
 

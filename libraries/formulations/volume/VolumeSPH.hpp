@@ -1,5 +1,5 @@
 #pragma once
-// The note's volume-element SPH (SCIENCE.md 2.4): each particle carries its volume V as an
+// The note's volume-element SPH (doc/science.md §2.4): each particle carries its volume V as an
 // evolved variable, ρ = m / V, P from the EOS (P = 0 is fine: nothing divides by P), and the
 // pair force is shared so that momentum and energy are conserved. See README.md in this folder.
 #include "formulations/Formulation.hpp"

@@ -17,7 +17,7 @@ struct Row {
     const char* name;
     double rho0, a, b, A, B, u0, uiv, ucv, alpha, beta;
 };
-// SCIENCE.md section 3, typed in again here so that a typo in the library's table is caught.
+// doc/science.md §3, typed in again here so that a typo in the library's table is caught.
 const Row table[] = {
     {"granite", 2680, 0.5, 1.3, 1.8e10, 1.8e10, 1.6e7, 3.5e6, 1.8e7, 5, 5},
     {"basalt", 2700, 0.5, 1.5, 2.67e10, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 5, 5},
@@ -61,7 +61,7 @@ TEST(Tillotson, ExplicitValuesOverrideANamedSet) {
     EXPECT_EQ(explicitSet->pressure(500, 5e6), named->pressure(500, 5e6));
 }
 
-// Each branch written out again from SCIENCE.md, α on ν² and β on ν.
+// Each branch written out again from doc/science.md §3, α on ν² and β on ν.
 double melosh(const Row& t, double rho, double u, bool expanded) {
     double eta = rho / t.rho0, mu = eta - 1, nu = 1 / eta - 1, w = u / (t.u0 * eta * eta) + 1;
     if (!expanded) return (t.a + t.b / w) * rho * u + t.A * mu + t.B * mu * mu;

@@ -1,4 +1,4 @@
-// Star states of the exact Riemann solver against the published values (SCIENCE.md section 6,
+// Star states of the exact Riemann solver against the published values (doc/science.md §6,
 // Toro's tables), plus the vacuum cases and the argument checks.
 #include "exact/RiemannSolver.hpp"
 

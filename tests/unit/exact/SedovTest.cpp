@@ -27,7 +27,7 @@ template <class F> double simpson(F f, double b, int n) {
 } // namespace
 
 TEST(SedovTaylor, EnergyConstantsMatchTheLiterature) {
-    // SCIENCE.md section 6; 1.033 for 3D γ = 1.4 is Sedov's classic air value (Taylor's 1.033).
+    // doc/science.md §6; 1.033 for 3D γ = 1.4 is Sedov's classic air value (Taylor's 1.033).
     EXPECT_NEAR(SedovTaylor(3, 5.0 / 3).xi0(), 1.15167, 1e-4);
     EXPECT_NEAR(SedovTaylor(2, 5.0 / 3).xi0(), 1.15379, 1e-4);
     EXPECT_NEAR(SedovTaylor(3, 1.4).xi0(), 1.033, 1e-3);
