@@ -16,10 +16,22 @@ std::runtime_error ioError(const std::filesystem::path& file, const std::string&
     return std::runtime_error(fmt::format("cannot write '{}': {}: {}", file.string(), what, std::strerror(err)));
 }
 
+void removeQuietly(const std::filesystem::path& tmp) { ::unlink(tmp.c_str()); }
+
+// O_EXCL | O_NOFOLLOW: never reuse or follow what is already there. One retry after unlinking
+// it (unlink removes a symbolic link itself, not its target).
+int openTemporary(const std::filesystem::path& tmp, const std::filesystem::path& file) {
+    const int flags = O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC;
+    int fd = ::open(tmp.c_str(), flags, 0644);
+    if (fd < 0 && errno == EEXIST && ::unlink(tmp.c_str()) == 0) fd = ::open(tmp.c_str(), flags, 0644);
+    if (fd < 0) throw ioError(file, fmt::format("cannot create '{}'", tmp.string()), errno);
+    return fd;
+}
+
 // rename() is atomic with respect to crashes of this process; fsync makes it hold across a power
 // loss too (otherwise the rename may reach the disk before the data does).
 void syncFile(const std::filesystem::path& tmp, const std::filesystem::path& file) {
-    int fd = ::open(tmp.c_str(), O_RDONLY);
+    int fd = ::open(tmp.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
     if (fd < 0) throw ioError(file, fmt::format("cannot open '{}'", tmp.string()), errno);
     int rc = ::fsync(fd);
     int err = errno;
@@ -34,50 +46,59 @@ std::filesystem::path temporaryPath(const std::filesystem::path& file) {
     return tmp;
 }
 
+std::filesystem::path createTemporary(const std::filesystem::path& file) {
+    const std::filesystem::path tmp = temporaryPath(file);
+    ::close(openTemporary(tmp, file));
+    return tmp;
+}
+
 void commitTemporary(const std::filesystem::path& tmp, const std::filesystem::path& file) {
     try {
         syncFile(tmp, file);
     } catch (...) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
+        removeQuietly(tmp);
         throw;
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw std::runtime_error(fmt::format("cannot write '{}': rename from '{}' failed: {}", file.string(),
-                                             tmp.string(), ec.message()));
+    if (std::rename(tmp.c_str(), file.c_str()) != 0) {
+        const int err = errno;
+        removeQuietly(tmp);
+        throw ioError(file, fmt::format("rename from '{}' failed", tmp.string()), err);
     }
 }
 
 void writeFileAtomically(const std::filesystem::path& file, std::string_view content) {
-    const std::filesystem::path tmp = temporaryPath(file);
-    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) throw ioError(file, fmt::format("cannot create '{}'", tmp.string()), errno);
-    const char* data = content.data();
-    std::size_t left = content.size();
-    while (left > 0) {
-        ssize_t n = ::write(fd, data, left);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            int err = n < 0 ? errno : EIO;
-            ::close(fd);
-            std::error_code ignored;
-            std::filesystem::remove(tmp, ignored);
-            throw ioError(file, "write failed", err);
-        }
-        data += n;
-        left -= static_cast<std::size_t>(n);
+    AtomicFile out(file);
+    if (!content.empty()) std::fwrite(content.data(), 1, content.size(), out.stream());
+    out.commit();
+}
+
+AtomicFile::AtomicFile(const std::filesystem::path& file) : file_(file), tmp_(temporaryPath(file)) {
+    const int fd = openTemporary(tmp_, file_);
+    stream_ = ::fdopen(fd, "wb");
+    if (!stream_) {
+        const int err = errno;
+        ::close(fd);
+        removeQuietly(tmp_);
+        throw ioError(file_, "fdopen failed", err);
     }
-    if (::close(fd) != 0) {
-        int err = errno;
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw ioError(file, "close failed", err);
+}
+
+AtomicFile::~AtomicFile() {
+    if (!stream_) return;
+    std::fclose(stream_);
+    removeQuietly(tmp_);
+}
+
+void AtomicFile::commit() {
+    std::FILE* f = stream_;
+    stream_ = nullptr;
+    const bool wrote = std::ferror(f) == 0 && std::fflush(f) == 0;
+    const int err = errno;
+    if (std::fclose(f) != 0 || !wrote) {
+        removeQuietly(tmp_);
+        throw ioError(file_, "write failed", wrote ? errno : (err ? err : EIO));
     }
-    commitTemporary(tmp, file);
+    commitTemporary(tmp_, file_);
 }
 
 } // namespace shizuku::io

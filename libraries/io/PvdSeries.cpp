@@ -9,9 +9,10 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
+#include <fcntl.h>
 #include <map>
-#include <sstream>
+#include <unistd.h>
 
 namespace shizuku {
 
@@ -90,17 +91,30 @@ std::map<std::string, std::string> parseAttributes(const std::string& file, cons
 PvdSeries::PvdSeries(const std::filesystem::path& dir, const std::string& caseName)
     : path_(dir / (caseName + ".pvd")) {
     std::error_code ec;
-    if (std::filesystem::exists(path_, ec)) read();
+    if (std::filesystem::exists(std::filesystem::symlink_status(path_, ec))) read();
 }
 
 // Reads the <DataSet .../> entries: enough XML for the files this class and ParaView write.
 void PvdSeries::read() {
     const std::string file = path_.string();
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) throw InputError(file, 0, "", "cannot open the existing series");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    // O_NOFOLLOW: a link in the series' place is refused, never read through.
+    const int fd = ::open(path_.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) {
+        throw InputError(file, 0, "",
+                         errno == ELOOP ? std::string("is a symbolic link: the series must be a file of the case")
+                                        : fmt::format("cannot open the existing series: {}", std::strerror(errno)));
+    }
+    std::string text;
+    char chunk[65536];
+    for (ssize_t n; (n = ::read(fd, chunk, sizeof chunk)) != 0;) {
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            ::close(fd);
+            throw InputError(file, 0, "", fmt::format("cannot read the existing series: {}", std::strerror(errno)));
+        }
+        text.append(chunk, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
     if (text.find("<Collection") == std::string::npos) {
         throw InputError(file, 0, "", "not a ParaView collection file (no <Collection> element)");
     }
@@ -146,7 +160,10 @@ void PvdSeries::add(double time, const std::string& relativeVtpPath) {
     write();
 }
 
-void PvdSeries::truncateAfter(double time) {
+void PvdSeries::truncateAfter(double time) { truncate(entries_.size(), time); }
+
+void PvdSeries::truncate(std::size_t count, double time) {
+    if (entries_.size() > count) entries_.resize(count);
     std::erase_if(entries_, [time](const Entry& e) { return e.time > time; });
     write();
 }

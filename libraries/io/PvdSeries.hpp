@@ -16,7 +16,8 @@ public:
     };
 
     // Opens <dir>/<caseName>.pvd. An existing series is read in (a restarted run continues it);
-    // a malformed one throws InputError. Nothing is written until add() or truncateAfter().
+    // a malformed one, or a symbolic link in its place, throws InputError. Nothing is written
+    // until add() or truncate*().
     PvdSeries(const std::filesystem::path& dir, const std::string& caseName);
 
     // Appends an entry and rewrites the .pvd. Entries at or after `time` are dropped first, so
@@ -25,6 +26,9 @@ public:
 
     // Drops entries with time > `time` (the output of the run past a restart point) and rewrites.
     void truncateAfter(double time);
+    // Keeps at most the first `count` entries, none after `time` (the series as a checkpoint
+    // saw it: `count` outputs up to its time), and rewrites.
+    void truncate(std::size_t count, double time);
 
     const std::vector<Entry>& entries() const { return entries_; }
     const std::filesystem::path& path() const { return path_; }

@@ -122,7 +122,7 @@ void writeVtp(const std::filesystem::path& file, const Particles& p, double time
     const auto names = fieldsToWrite(file, p, extraFields);
     auto poly = toPolyData(p, time, names);
 
-    const std::filesystem::path tmp = io::temporaryPath(file);
+    const std::filesystem::path tmp = io::createTemporary(file); // O_EXCL, O_NOFOLLOW
     int ok = 0;
     std::string messages;
     {

@@ -1,5 +1,7 @@
 #include "simulation/Case.hpp"
 
+#include "io/CasePaths.hpp"
+
 #include <fmt/format.h>
 
 namespace shizuku {
@@ -12,7 +14,7 @@ Case::Case(const fs::path& dir) : dir_(dir) {
     }
     // Names in messages are relative to the case, as a user reads them: "system/controlDict:4".
     auto read = [&](const char* rel) {
-        fs::path f = dir / rel;
+        fs::path f = file(rel);
         if (!fs::exists(f)) {
             throw InputError((dir / rel).string(), 0, "", fmt::format("missing case file '{}'", rel));
         }
@@ -21,8 +23,8 @@ Case::Case(const fs::path& dir) : dir_(dir) {
     controlDict_ = read("system/controlDict");
     schemes_ = read("system/sphSchemes");
     materials_ = read("constant/materials");
-    if (fs::exists(dir / "constant/physics")) {
-        physics_ = Dictionary::fromFile(dir / "constant/physics");
+    if (fs::exists(file("constant/physics"))) {
+        physics_ = read("constant/physics");
     } else {
         physics_ = Dictionary::fromString("", (dir / "constant/physics").string());
     }
@@ -34,7 +36,31 @@ std::string Case::name() const {
     return p.filename().string();
 }
 
-Dictionary Case::initDict() const { return Dictionary::fromFile(dir_ / "system/initDict"); }
+Dictionary Case::initDict() const { return Dictionary::fromFile(file("system/initDict")); }
+
+fs::path Case::file(const std::string& relative) const {
+    try {
+        return io::confined(dir_, relative);
+    } catch (const io::OutsideRoot& e) {
+        throw InputError((dir_ / relative).string(), 0, "", e.what());
+    }
+}
+
+fs::path Case::file(const Dictionary& dict, const std::string& key, const std::string& relative) const {
+    try {
+        return io::confined(dir_, relative);
+    } catch (const io::OutsideRoot& e) {
+        throw dict.error(key, e.what());
+    }
+}
+
+fs::path Case::outputDirectory(const std::string& relative) const {
+    try {
+        return io::outputDirectory(dir_, relative);
+    } catch (const io::OutsideRoot& e) {
+        throw InputError((dir_ / relative).string(), 0, "", e.what());
+    }
+}
 
 void Case::requireAllRead() const {
     controlDict_.requireAllRead();

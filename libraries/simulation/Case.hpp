@@ -1,7 +1,9 @@
 #pragma once
 // A case directory (OpenFOAM layout, see ARCHITECTURE.md):
 //   system/controlDict  system/sphSchemes  system/initDict  constant/materials  constant/physics
-// Case reads the dictionaries; it knows nothing of what they select.
+// Case reads the dictionaries; it knows nothing of what they select. It is also where every
+// path of the case is resolved: file() and outputDirectory() keep a run inside its directory
+// (io/CasePaths.hpp), whatever the dictionaries name and whatever links the directory holds.
 #include "core/Dictionary.hpp"
 
 #include <filesystem>
@@ -23,8 +25,14 @@ public:
     const Dictionary& physics() const { return physics_; }
     // system/initDict, read on demand (only sphInit needs it).
     Dictionary initDict() const;
-    // Path relative to the case, e.g. file("0/particles.vtp").
-    std::filesystem::path file(const std::string& relative) const { return dir_ / relative; }
+    // A file of the case, e.g. file("0/particles.vtp"), confined to the case directory: a path
+    // that leaves it (absolute, "..", a symbolic link out) is an InputError naming the path.
+    std::filesystem::path file(const std::string& relative) const;
+    // The same for a path a dictionary names: the InputError names the file, line and key.
+    std::filesystem::path file(const Dictionary& dict, const std::string& key, const std::string& relative) const;
+    // An output directory of the case (VTK, checkpoint, crash, postProcessing/sample), created
+    // without following symbolic links: a link there is refused (InputError naming it).
+    std::filesystem::path outputDirectory(const std::string& relative) const;
     // Every key of every dictionary was read by someone: a typo anywhere is an error.
     void requireAllRead() const;
     // The dictionaries as read, one YAML document each, for the copy kept with the output.

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <type_traits>
@@ -148,15 +149,15 @@ std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t hash) {
 fs::path checkpointPath(const fs::path& caseDir) { return caseDir / "checkpoint" / "latest.chk"; }
 
 void writeCheckpoint(const fs::path& file, const Particles& p, const CheckpointState& s) {
-    std::error_code ec;
-    if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
-    if (ec) throw writeError(file, fmt::format("cannot create its directory: {}", ec.message()));
-    const fs::path tmp = io::temporaryPath(file);
-    std::FILE* f = std::fopen(tmp.c_str(), "wb"); // truncates a .tmp left by a killed run
-    if (!f) throw writeError(file, fmt::format("cannot create '{}': {}", tmp.string(), std::strerror(errno)));
+    std::optional<io::AtomicFile> f;
+    try {
+        f.emplace(file); // replaces a .tmp left by a killed run
+    } catch (const std::runtime_error& e) {
+        throw writeError(file, e.what());
+    }
     const std::uint64_t n = p.size();
     const std::vector<std::string> names = p.fieldNames();
-    Sink out(f);
+    Sink out(f->stream());
     out.bytes(magic, sizeof magic);
     out.put<std::uint32_t>(checkpointVersion);
     out.put<std::uint32_t>(static_cast<std::uint32_t>(p.dim()));
@@ -190,13 +191,8 @@ void writeCheckpoint(const fs::path& file, const Particles& p, const CheckpointS
     }
     out.put<std::uint64_t>(out.hash());
     out.flush();
-    const bool ok = out.ok() && std::fflush(f) == 0;
-    const int err = errno;
-    if (std::fclose(f) != 0 || !ok) {
-        fs::remove(tmp, ec);
-        throw writeError(file, fmt::format("write failed: {}", std::strerror(err ? err : EIO)));
-    }
-    io::commitTemporary(tmp, file);
+    if (!out.ok()) throw writeError(file, fmt::format("write failed: {}", std::strerror(errno ? errno : EIO)));
+    f->commit();
 }
 
 CheckpointState readCheckpoint(const fs::path& file, Particles& p, std::size_t materialCount) {
@@ -379,7 +375,7 @@ std::size_t removeStaleTemporaries(const fs::path& dir) {
 
 bool Simulation::readCheckpointIfRestarting() {
     if (control_.startFrom != "latestTime") return false;
-    const fs::path file = checkpointPath(case_.dir());
+    const fs::path file = case_.file(checkpointPath({}).string()); // confined: checkpoint/ may be a link
     std::error_code ec;
     if (!fs::exists(file, ec)) {
         spdlog::warn("startFrom latestTime: there is no checkpoint '{}' yet; starting from {}", file.string(),
@@ -429,10 +425,14 @@ void Simulation::restoreSchedule(double& nextWrite, double& nextCheckpoint) cons
     keep(restart_->nextCheckpoint, nextCheckpoint, control_.checkpointInterval);
 }
 
-bool Simulation::restartOutputExists() {
+bool Simulation::continuesSeries() {
     if (!restart_) return false;
     openSeries();
-    return !series_->entries().empty() && series_->entries().back().time == time_;
+    return true;
+}
+
+bool Simulation::outputWrittenAt(double time) const {
+    return series_ && !series_->entries().empty() && series_->entries().back().time == time;
 }
 
 void Simulation::checkpointIfDue(double nextWrite, double& nextCheckpoint) {
@@ -455,6 +455,7 @@ void Simulation::saveCheckpoint(double nextWrite, double nextCheckpoint) {
     s.outputIndex = outputIndex_;
     s.initialTotals = initialTotals_;
     s.integratorState = integrator_->saveState();
+    case_.outputDirectory("checkpoint");
     writeCheckpoint(checkpointPath(case_.dir()), particles_, s);
     // A run continued from this checkpoint starts with a fresh neighbour list: so does this one.
     rebuildNeighbours_ = true;

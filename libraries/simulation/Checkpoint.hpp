@@ -52,8 +52,9 @@ inline constexpr std::uint32_t checkpointVersion = 2;
 std::filesystem::path checkpointPath(const std::filesystem::path& caseDir);
 
 // Writes p's real particles (every field, all components) and `state` to `file` through
-// "<file>.tmp" and a rename: a crash leaves the previous checkpoint intact. Creates the
-// directory. Throws std::runtime_error naming the file when it cannot be written.
+// "<file>.tmp" and a rename (io/AtomicFile.hpp): a crash leaves the previous checkpoint intact.
+// The directory must exist (Simulation makes checkpoint/ with Case::outputDirectory, which
+// refuses a symbolic link). Throws std::runtime_error naming the file when it cannot be written.
 void writeCheckpoint(const std::filesystem::path& file, const Particles& p, const CheckpointState& state);
 
 // Reads `file` into p, whose fields must already be declared (by the models of the case) and

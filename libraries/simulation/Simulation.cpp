@@ -62,6 +62,7 @@ Simulation::Simulation(const Case& c) : case_(c) {
         control_.threads = static_cast<int>(p.integer("threads"));
         control_.progressSeconds = p.real("progressInterval");
         control_.initialParticles = p.word("initialParticles");
+        c.file(control, "initialParticles", control_.initialParticles); // inside the case, restart or not
         p.words("libs");
         control_.startFrom = p.word("startFrom");
         control_.checkpointInterval = p.real("checkpointInterval");
@@ -126,7 +127,7 @@ Simulation::Simulation(const Case& c) : case_(c) {
 Simulation::~Simulation() = default;
 
 void Simulation::readInitialParticles() {
-    fs::path file = case_.file(control_.initialParticles);
+    fs::path file = case_.file(case_.controlDict(), "initialParticles", control_.initialParticles);
     if (!fs::exists(file)) {
         throw case_.controlDict().error(
             "initialParticles",
@@ -388,13 +389,19 @@ double Simulation::step(double until) {
 
 void Simulation::openSeries() {
     if (series_) return;
-    fs::path dir = case_.dir() / "VTK";
-    fs::create_directories(dir);
+    fs::path dir = case_.outputDirectory("VTK");
     series_ = std::make_unique<PvdSeries>(dir, case_.name());
     if (restart_) {
-        // Entries after the checkpoint are output of the run past it, which this run repeats;
-        // the file indices continue from the checkpoint's.
-        series_->truncateAfter(restart_->time);
+        // Back to the series as it was when the checkpoint was written: its first outputIndex
+        // entries, none after its time. What a killed run wrote past the checkpoint this run
+        // writes again, at the same times and under the same numbers.
+        const auto kept = static_cast<std::size_t>(std::max<std::int64_t>(restart_->outputIndex, 0));
+        series_->truncate(kept, restart_->time);
+        if (series_->entries().size() != kept) {
+            spdlog::warn("{} lists {} outputs up to the checkpoint's time, the checkpoint counts {}: the series "
+                         "was changed since (the numbering continues from the checkpoint's)",
+                         series_->path().string(), series_->entries().size(), kept);
+        }
     } else {
         // Entries from an earlier run at or after this start time are superseded by this run.
         series_->truncateAfter(std::nextafter(time_, -std::numeric_limits<double>::infinity()));
@@ -470,8 +477,8 @@ void Simulation::run() {
     const bool byTime = control_.writeControl == "runTime" && control_.writeInterval > 0;
     const bool bySteps = control_.writeControl == "timeStep" && control_.writeInterval > 0;
     const bool writes = control_.writeControl != "none";
-    for (const char* sub : {"VTK", "checkpoint"}) removeStaleTemporaries(case_.dir() / sub); // of a killed run
-    if (writes && !restartOutputExists()) writeOutput();
+    for (const char* sub : {"VTK", "checkpoint"}) removeStaleTemporaries(case_.outputDirectory(sub)); // of a killed run
+    if (writes && !continuesSeries()) writeOutput();
     double nextWrite = byTime ? time_ + control_.writeInterval : std::numeric_limits<double>::infinity();
     double nextCheckpoint = control_.checkpointInterval > 0 ? time_ + control_.checkpointInterval
                                                             : std::numeric_limits<double>::infinity();
@@ -502,10 +509,7 @@ void Simulation::run() {
             lastProgress = now;
         }
     }
-    if (writes && (!byTime || series_ == nullptr || series_->entries().empty() ||
-                   series_->entries().back().time < time_)) {
-        if (!bySteps || steps_ % static_cast<std::uint64_t>(std::max(1.0, control_.writeInterval)) != 0) writeOutput();
-    }
+    if (writes && !outputWrittenAt(time_)) writeOutput(); // the end, unless its output time was just written
     saveCheckpoint(nextWrite, nextCheckpoint); // always one at the end, to continue the run from
     spdlog::info("End at t = {:.9g} after {} steps.\n{}", time_, steps_, finalReport());
     if (series_) spdlog::info("ParaView: {}", fs::absolute(series_->path()).lexically_normal().string());

@@ -103,7 +103,10 @@ private:
     // continues one (startFrom: latestTime); the particles and time_ were read from it.
     bool readCheckpointIfRestarting();
     void restoreSchedule(double& nextWrite, double& nextCheckpoint) const;
-    bool restartOutputExists(); // the series already lists the checkpoint's time
+    // Opens the series of a run continued from a checkpoint (cut back to what it listed then)
+    // and says true: such a run writes no output at its start, the run before it did.
+    bool continuesSeries();
+    bool outputWrittenAt(double time) const; // the series' last entry is at `time`
     void checkpointIfDue(double nextWrite, double& nextCheckpoint);
     void saveCheckpoint(double nextWrite, double nextCheckpoint);
     std::optional<CheckpointState> restart_;

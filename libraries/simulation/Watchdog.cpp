@@ -2,6 +2,8 @@
 
 #include "core/Error.hpp"
 #include "core/FieldNames.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/CasePaths.hpp"
 #include "io/VtpWriter.hpp"
 
 #include <fmt/format.h>
@@ -62,12 +64,14 @@ void printParticle(std::FILE* out, const Particles& p, std::size_t j, std::size_
     }
 }
 
-// Writes the dump; returns a line for the message naming its files (or why it could not).
+// Writes the dump; returns a line for the message naming its files (or why it could not). Both
+// files go through the atomic path of all output (a link planted at their names is replaced, its
+// target untouched), into a directory that is not a symbolic link.
 std::string writeDump(const Particles& p, const NeighbourList& pairs, std::size_t i, std::uint64_t step, double time,
                       const std::string& what, const fs::path& dir) {
     if (dir.empty()) return "";
     try {
-        fs::create_directories(dir);
+        io::outputDirectory(dir.has_parent_path() ? dir.parent_path() : fs::path("."), dir.filename());
         fs::path vtp = dir / fmt::format("crash_{}.vtp", step);
         std::vector<std::string> rest; // every field, not only those marked for output
         for (const auto& name : p.fieldNames()) {
@@ -75,8 +79,8 @@ std::string writeDump(const Particles& p, const NeighbourList& pairs, std::size_
         }
         writeVtp(vtp, p, time, rest);
         fs::path txt = dir / fmt::format("crash_{}_particle_{}.txt", step, p.ids()[i]);
-        std::FILE* out = std::fopen(txt.string().c_str(), "w");
-        if (!out) throw std::runtime_error("cannot write " + txt.string());
+        io::AtomicFile file(txt);
+        std::FILE* out = file.stream();
         std::fprintf(out, "# %s\n# step %llu, t = %.17g\n\n", what.c_str(), static_cast<unsigned long long>(step), time);
         printParticle(out, p, i, i);
         if (i < pairs.particles()) {
@@ -87,7 +91,7 @@ std::string writeDump(const Particles& p, const NeighbourList& pairs, std::size_
                 printParticle(out, p, j, i);
             }
         }
-        std::fclose(out);
+        file.commit();
         return fmt::format("\nFull-precision dump: {} and {}", vtp.string(), txt.string());
     } catch (const std::exception& e) {
         return fmt::format("\n(no crash dump: {})", e.what());

@@ -21,3 +21,18 @@ set_tests_properties(tutorial_sod_allrun PROPERTIES LABELS "case;tutorial" FIXTU
 add_test(NAME study_sod_two_points
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_study.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/study)
 set_tests_properties(study_sod_two_points PROPERTIES LABELS "case" PASS_REGULAR_EXPRESSION "study ok")
+
+# Confinement to the case directory, the per-case lock and sphStudy's points, with the built
+# binaries (check_confinement.sh: one scenario per bug it covers).
+foreach(scenario symlinked_VTK_and_checkpoint_dirs_refused initialParticles_outside_the_case_refused planted_crash_dump_symlinks_targets_untouched second_writer_on_a_case_refused_with_the_pid sphStudy_quote_label_dotdot_label_and_dotdot_set_key_refused
+    sphInit_and_sphSample_paths_outside_refused)
+  add_test(NAME confinement_${scenario}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_confinement.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/confinement-runs ${scenario})
+  set_tests_properties(confinement_${scenario} PROPERTIES LABELS "case" PASS_REGULAR_EXPRESSION "${scenario} ok")
+endforeach()
+
+# The restart contract under 12 random SIGKILLs: series, outputs and final state as one run's.
+add_test(NAME restart_kill_chain_matches_uninterrupted_run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_chain.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/restart-runs)
+set_tests_properties(restart_kill_chain_matches_uninterrupted_run PROPERTIES LABELS "case" PASS_REGULAR_EXPRESSION "kill chain ok")

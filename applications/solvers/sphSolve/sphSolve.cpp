@@ -7,6 +7,7 @@
 #include "core/Registry.hpp"
 #include "exact/ExactRegistry.hpp"
 #include "init/Shape.hpp"
+#include "io/CaseLock.hpp"
 #include "simulation/Simulation.hpp"
 
 #include <CLI/CLI.hpp>
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
             fmt::print("Case {} is valid.\n", c.name());
             return 0;
         }
+        io::CaseLock lock(c.dir(), "sphSolve"); // one writer per case; -validate only reads
         sim.run();
         return 0;
     });

@@ -7,6 +7,7 @@
 #include "eos/Materials.hpp"
 #include "init/ParticleGenerator.hpp"
 #include "init/Shape.hpp"
+#include "io/CaseLock.hpp"
 #include "io/VtpWriter.hpp"
 #include "simulation/Case.hpp"
 #include "simulation/Simulation.hpp"
@@ -29,14 +30,14 @@ int main(int argc, char** argv) {
     if (auto code = parseArguments(app, openFoamStyleArgs(argc, argv, {"case"}))) return *code;
     return runReportingErrors([&] {
         Case c(caseDir);
+        io::CaseLock lock(c.dir(), "sphInit");
         loadPlugins(c.controlDict(), c.dir());
         int dim = static_cast<int>(c.schemes().get<long>("dimension"));
         if (dim < 1 || dim > 3) throw c.schemes().error("dimension", "must be 1, 2 or 3");
         Materials materials = Materials::fromDictionary(c.materials());
         std::vector<RegionSummary> summary;
         Particles p = generateParticles(c.initDict(), dim, materials, &summary);
-        std::filesystem::create_directories(c.file("0"));
-        std::filesystem::path out = c.file("0/particles.vtp");
+        std::filesystem::path out = c.outputDirectory("0") / "particles.vtp";
         writeVtp(out, p, 0.0);
         for (const auto& s : summary) {
             fmt::print("region {:<12} {:>9} particles  spacing {:.6g}  mass {:.6g}..{:.6g}\n", s.name, s.particles,

@@ -22,17 +22,21 @@
 #include "core/Params.hpp"
 #include "exact/ErrorNorms.hpp"
 #include "exact/ExactRegistry.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/CaseLock.hpp"
 #include "io/PvdSeries.hpp"
 #include "io/VtpReader.hpp"
 #include "simulation/Case.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <fmt/os.h>
 #include <fmt/ranges.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <limits>
 
 using namespace shizuku;
@@ -74,6 +78,14 @@ RadialParts radialParts(const Particles& p, std::size_t i, int dim, const std::a
     return {r, vr, vphi};
 }
 
+// The file's text, "" if it does not exist.
+std::string readText(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -87,6 +99,7 @@ int main(int argc, char** argv) {
     if (auto code = parseArguments(app, openFoamStyleArgs(argc, argv, {"case", "time"}))) return *code;
     return runReportingErrors([&] {
         Case c(caseDir);
+        io::CaseLock lock(c.dir(), "sphSample"); // it writes postProcessing/
         Dictionary sample = Dictionary::fromFile(c.file("system/sampleDict"));
         int dim = static_cast<int>(c.schemes().get<long>("dimension"));
         auto exact = exactRegistry().create(sample.sub("exact"));
@@ -139,7 +152,7 @@ int main(int argc, char** argv) {
                 if (std::abs(e.time - time) < std::abs(chosen->time - time)) chosen = &e;
             }
         }
-        fs::path file = c.file("VTK") / chosen->file;
+        fs::path file = c.file("VTK/" + chosen->file); // the .pvd names it: confined like any case path
         VtpData data = readVtp(file, dim);
         const Particles& p = data.particles;
         // Velocity components about the centre are computed per particle, not read.
@@ -160,15 +173,15 @@ int main(int argc, char** argv) {
         const double* m = fieldData(p, field::mass, file);
         const double* rho = fieldData(p, field::density, file);
 
-        fs::path outDir = c.file("postProcessing/sample");
-        fs::create_directories(outDir);
+        fs::path outDir = c.outputDirectory("postProcessing/sample");
         fs::path profile = outDir / (fs::path(chosen->file).stem().string() + ".csv");
-        auto out = fmt::output_file(profile.string());
+        std::string profileText; // written atomically once complete, like every output file
+        auto out = std::back_inserter(profileText);
         const char* axes[3] = {"x", "y", "z"};
-        for (int k = 0; k < dim; ++k) out.print("{},", axes[k]);
-        if (radial) out.print("r,");
-        for (const auto& f : fields) out.print("{},{}Exact,", f, f);
-        out.print("weight\n");
+        for (int k = 0; k < dim; ++k) fmt::format_to(out, "{},", axes[k]);
+        if (radial) fmt::format_to(out, "r,");
+        for (const auto& f : fields) fmt::format_to(out, "{},{}Exact,", f, f);
+        fmt::format_to(out, "weight\n");
 
         std::vector<double> sumErr(fields.size(), 0.0);
         double sumW = 0;
@@ -187,33 +200,35 @@ int main(int argc, char** argv) {
             }
             if (!inside) continue;
             double w = weight == "volume" ? m[i] / rho[i] : 1.0;
-            for (int k = 0; k < dim; ++k) out.print("{:.10g},", x[k]);
-            if (radial) out.print("{:.10g},", rp.r);
+            for (int k = 0; k < dim; ++k) fmt::format_to(out, "{:.10g},", x[k]);
+            if (radial) fmt::format_to(out, "{:.10g},", rp.r);
             for (std::size_t f = 0; f < fields.size(); ++f) {
                 double ex = exact->value(fields[f], x, data.time);
                 double v = values[f] ? values[f][i] : fields[f] == field::radialVelocity ? rp.vr : rp.vphi;
                 sumErr[f] += w * std::abs(v - ex);
-                out.print("{:.10g},{:.10g},", v, ex);
+                fmt::format_to(out, "{:.10g},{:.10g},", v, ex);
             }
-            out.print("{:.10g}\n", w);
+            fmt::format_to(out, "{:.10g}\n", w);
             sumW += w;
             ++used;
         }
-        out.close();
+        io::writeFileAtomically(profile, profileText);
         if (used == 0) throw errors.error(lo.empty() ? "fields" : "min", "no particle lies in the measured region");
 
-        fs::path summary = outDir / "errors.csv";
-        bool fresh = !fs::exists(summary);
-        auto sum = fmt::output_file(summary.string(), fmt::file::WRONLY | fmt::file::CREATE | fmt::file::APPEND);
-        if (fresh) sum.print("file,time,particles,field,L1\n");
+        // Appended to by rewriting it whole: a link there is replaced, never written through.
+        fs::path summary = c.file("postProcessing/sample/errors.csv");
+        std::string sumText = readText(summary);
+        if (sumText.empty()) sumText = "file,time,particles,field,L1\n";
+        auto sum = std::back_inserter(sumText);
         fmt::print("{} at t = {:.6g}: {} particles in the measured region ({} weights{})\n", chosen->file, data.time,
                    used, weight,
                    radial ? fmt::format(", r from ({:g}, {:g}, {:g})", centre[0], centre[1], centre[2]) : "");
         for (std::size_t f = 0; f < fields.size(); ++f) {
             double l1 = sumErr[f] / sumW;
             fmt::print("  L1({:<15}) = {:.6e}\n", fields[f], l1);
-            sum.print("{},{:.10g},{},{},{:.10e}\n", chosen->file, data.time, used, fields[f], l1);
+            fmt::format_to(sum, "{},{:.10g},{},{},{:.10e}\n", chosen->file, data.time, used, fields[f], l1);
         }
+        io::writeFileAtomically(summary, sumText);
         fmt::print("Profile: {}\n", profile.string());
         return 0;
     });

@@ -1,11 +1,12 @@
 #include "CaseEdit.hpp"
 
 #include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/CasePaths.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
 #include <regex>
 #include <vector>
 
@@ -41,7 +42,12 @@ void applyCaseEdit(const std::filesystem::path& caseDir, const std::string& addr
     if (colon == std::string::npos) {
         throw InputError("studyDict", 0, address, "expected 'file:key.path', e.g. 'system/sphSchemes:kernel.type'");
     }
-    std::filesystem::path file = caseDir / address.substr(0, colon);
+    std::filesystem::path file;
+    try {
+        file = io::confined(caseDir, address.substr(0, colon)); // the point's own copy, nothing outside it
+    } catch (const io::OutsideRoot& e) {
+        throw InputError("studyDict", 0, address, e.what());
+    }
     if (!std::filesystem::exists(file)) {
         throw InputError("studyDict", 0, address, fmt::format("the case has no file '{}'", address.substr(0, colon)));
     }
@@ -66,7 +72,7 @@ void applyCaseEdit(const std::filesystem::path& caseDir, const std::string& addr
     }
     YAML::Emitter out;
     out << root;
-    std::ofstream(file) << out.c_str() << "\n";
+    io::writeFileAtomically(file, std::string(out.c_str()) + "\n");
 }
 
 } // namespace shizuku

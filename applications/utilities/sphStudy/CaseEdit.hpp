@@ -7,8 +7,9 @@
 
 namespace shizuku {
 
-// Sets the scalar at `address` (creating missing map keys, not list items) and rewrites the file.
-// Throws InputError naming the address when the file or a list index does not exist.
+// Sets the scalar at `address` (creating missing map keys, not list items) and rewrites the file
+// atomically. The file must lie inside `caseDir` (no absolute path, no "..", no link out).
+// Throws InputError naming the address when it does not, or the file or a list index does not exist.
 void applyCaseEdit(const std::filesystem::path& caseDir, const std::string& address, const std::string& value);
 
 } // namespace shizuku

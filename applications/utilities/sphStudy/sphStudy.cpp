@@ -13,29 +13,30 @@
 //       values:
 //         - {label: cubicSpline, set: {"system/sphSchemes:kernel.type": cubicSpline}}
 //
-// Each point runs in runs/<label>_<label>/ (sphInit, sphSolve, sphSample); a point whose
-// result.csv exists is not run again, so an interrupted sweep resumes where it stopped.
+// Each point runs in runs/<label>_<label>/ (sphInit, sphSolve, sphSample, each started with
+// posix_spawn and an argument vector, no shell); a point whose result.csv exists is not run
+// again, so an interrupted sweep resumes where it stopped. Labels are safe names (StudyPaths.hpp)
+// and every `set:` edit changes a file of the point's own copy; the base case named by `case:`
+// is only read (its system/ and constant/ copied, links copied as links).
 // Writes study.csv and study.md (one row per point) in the study directory.
 #include "../../common/ApplicationMain.hpp"
 #include "CaseEdit.hpp"
+#include "PointProcess.hpp"
+#include "StudyPaths.hpp"
 #include "core/Dictionary.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/CasePaths.hpp"
 
 #include <fmt/format.h>
-#include <fmt/os.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <regex>
 #include <sstream>
 #include <thread>
-
-extern char** environ;
 
 using namespace shizuku;
 namespace fs = std::filesystem;
@@ -65,33 +66,21 @@ struct Result {
     std::string message;
 };
 
-struct ProcessResult {
-    int status = -1;
-    double wall = 0;
-    double maxRssMB = 0;
+// Text built with print(), written atomically once complete (io/AtomicFile.hpp).
+struct Table {
+    std::string text;
+    template <class... Args> void print(fmt::format_string<Args...> format, Args&&... args) {
+        fmt::format_to(std::back_inserter(text), format, std::forward<Args>(args)...);
+    }
 };
 
-// Runs argv in `dir` with output to `log`; wall time and peak memory from wait4's rusage.
-ProcessResult runProcess(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& log,
-                         int threads) {
-    std::vector<std::string> words = {"/bin/sh", "-c",
-                                      fmt::format("cd '{}' && OMP_NUM_THREADS={} exec", dir.string(), threads)};
-    for (const auto& a : argv) words[2] += " '" + a + "'";
-    words[2] += fmt::format(" > '{}' 2>&1", log.string());
-    std::vector<char*> cargv;
-    for (auto& w : words) cargv.push_back(w.data());
-    cargv.push_back(nullptr);
-    pid_t pid;
-    auto t0 = std::chrono::steady_clock::now();
-    ProcessResult r;
-    if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, cargv.data(), environ) != 0) return r;
-    int status = 0;
-    struct rusage ru {};
-    wait4(pid, &status, 0, &ru);
-    r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    r.maxRssMB = ru.ru_maxrss / 1024.0;
-    return r;
+// A study's output directory (runs/), made without following links; refused with the reason.
+fs::path outputDirectory(const fs::path& study, const char* name) {
+    try {
+        return io::outputDirectory(study, name);
+    } catch (const io::OutsideRoot& e) {
+        throw InputError((study / name).string(), 0, "", e.what());
+    }
 }
 
 std::string readFile(const fs::path& f) {
@@ -104,21 +93,19 @@ std::string readFile(const fs::path& f) {
 Result runPoint(const fs::path& base, const fs::path& dir, const Point& pt, const std::string& field,
                 const fs::path& bin, int threads) {
     Result r;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    for (const char* sub : {"system", "constant"}) fs::copy(base / sub, dir / sub, fs::copy_options::recursive);
+    study::preparePointCopy(base, dir);
     for (const auto* v : pt.choice) {
         for (const auto& [address, value] : v->edits) applyCaseEdit(dir, address, value);
     }
     auto step = [&](const char* app, const char* log) {
-        ProcessResult p = runProcess({(bin / app).string(), "-case", "."}, dir, dir / log, threads);
+        study::ProcessResult p = study::runProcess({(bin / app).string(), "-case", "."}, dir, dir / log, threads);
         if (p.status != 0) {
             r.message = fmt::format("{} failed (exit {}), see {}", app, p.status, (dir / log).string());
         }
         return p;
     };
     if (step("sphInit", "log.sphInit").status != 0) return r;
-    ProcessResult solve = step("sphSolve", "log.sphSolve");
+    study::ProcessResult solve = step("sphSolve", "log.sphSolve");
     if (solve.status != 0) return r;
     if (step("sphSample", "log.sphSample").status != 0) return r;
     std::string log = readFile(dir / "log.sphSolve");
@@ -166,9 +153,12 @@ int main(int argc, char** argv) {
         for (const auto& a : d.list("axes")) {
             Axis axis{a.get<std::string>("name"), {}};
             for (const auto& v : a.list("values")) {
-                AxisValue value{v.get<std::string>("label"), {}};
+                AxisValue value{study::safeLabel(v), {}};
                 Dictionary set = v.sub("set");
-                for (const auto& key : set.keys()) value.edits.push_back({key, set.get<std::string>(key)});
+                for (const auto& key : set.keys()) {
+                    study::checkEditTarget(set, key, base);
+                    value.edits.push_back({key, set.get<std::string>(key)});
+                }
                 axis.values.push_back(value);
             }
             if (axis.values.empty()) throw a.error("values", "an axis needs at least one value");
@@ -188,12 +178,13 @@ int main(int argc, char** argv) {
             points = next;
         }
         fs::path bin = fs::canonical("/proc/self/exe").parent_path();
+        const fs::path runs = outputDirectory(dir, "runs");
         std::vector<Result> results(points.size());
         std::atomic<std::size_t> next{0}, done{0};
         std::mutex printMutex;
         auto worker = [&] {
             for (std::size_t i; (i = next++) < points.size();) {
-                fs::path runDir = dir / "runs" / points[i].name();
+                fs::path runDir = study::pointDirectory(runs, points[i].name());
                 fs::path saved = runDir / "result.csv";
                 if (!restartAll && fs::exists(saved)) {
                     std::istringstream in(readFile(saved));
@@ -208,8 +199,8 @@ int main(int argc, char** argv) {
                     }
                     if (results[i].ok) {
                         const Result& r = results[i];
-                        std::ofstream(saved) << fmt::format("{:.10e} {:.6f} {} {} {:.6e} {:.3f}\n", r.error, r.wall,
-                                                            r.steps, r.particles, r.particleStepsPerSecond, r.peakMB);
+                        io::writeFileAtomically(saved, fmt::format("{:.10e} {:.6f} {} {} {:.6e} {:.3f}\n", r.error, r.wall,
+                                                            r.steps, r.particles, r.particleStepsPerSecond, r.peakMB));
                     }
                 }
                 std::lock_guard<std::mutex> lock(printMutex);
@@ -224,8 +215,7 @@ int main(int argc, char** argv) {
         for (int t = 0; t < std::max(1, parallel); ++t) pool.emplace_back(worker);
         for (auto& t : pool) t.join();
 
-        auto csv = fmt::output_file((dir / "study.csv").string());
-        auto md = fmt::output_file((dir / "study.md").string());
+        Table csv, md;
         std::string header;
         for (const auto& a : axes) header += a.name + ",";
         csv.print("{}error,wall_s,steps,particles,particle_steps_per_s,peak_MB\n", header);
@@ -249,6 +239,8 @@ int main(int argc, char** argv) {
             md.print(" {:.3e} | {:.2f} | {} | {} | {:.3g} | {:.0f} |\n", r.error, r.wall, r.steps, r.particles,
                      r.particleStepsPerSecond, r.peakMB);
         }
+        io::writeFileAtomically(dir / "study.csv", csv.text);
+        io::writeFileAtomically(dir / "study.md", md.text);
         fmt::print("Wrote {} and {}{}\n", (dir / "study.csv").string(), (dir / "study.md").string(),
                    failed ? fmt::format(" ({} points failed)", failed) : "");
         return failed ? 3 : 0;
