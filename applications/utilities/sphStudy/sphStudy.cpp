@@ -25,6 +25,7 @@
 #include "StudyPaths.hpp"
 #include "core/Dictionary.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/CaseLock.hpp"
 #include "io/CasePaths.hpp"
 
 #include <fmt/format.h>
@@ -142,6 +143,7 @@ int main(int argc, char** argv) {
     return runReportingErrors([&] {
         fs::path dir = fs::absolute(studyDir);
         Dictionary d = Dictionary::fromFile(dir / "system/studyDict");
+        io::CaseLock lock(dir, "sphStudy"); // one sweep at a time per study (its points lock their own)
         fs::path base = (dir / d.get<std::string>("case")).lexically_normal();
         if (!fs::exists(base / "system/controlDict")) {
             throw d.error("case", fmt::format("'{}' is not a case directory", base.string()));

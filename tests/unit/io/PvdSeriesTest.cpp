@@ -121,6 +121,37 @@ TEST(PvdSeries, MalformedExistingSeriesThrowsInputError) {
     EXPECT_THROW(PvdSeries(dir.path(), "cut"), InputError);
 }
 
+// A restart from a checkpoint that counted 3 outputs up to t = 0.25: a killed run's outputs past
+// it are dropped, and so is anything beyond the first 3 entries (the series as the checkpoint saw it).
+TEST(PvdSeries, TruncateKeepsTheCheckpointsOutputsOnly) {
+    test::TempDir dir;
+    PvdSeries series(dir.path(), "run");
+    for (int i = 0; i < 5; ++i) series.add(0.1 * i, "run_" + std::to_string(i) + ".vtp");
+    series.truncate(3, 0.25);
+    ASSERT_EQ(parseDataSets(readText(dir / "run.pvd")).size(), 3u);
+    EXPECT_EQ(series.entries().back().file, "run_2.vtp");
+    series.truncate(2, 0.25);
+    EXPECT_EQ(series.entries().size(), 2u);
+    series.truncate(5, 0.05);
+    ASSERT_EQ(series.entries().size(), 1u);
+    EXPECT_EQ(series.entries()[0].file, "run_0.vtp");
+}
+
+TEST(PvdSeries, ASymbolicLinkInItsPlaceIsRefusedNotRead) {
+    test::TempDir dir;
+    {
+        PvdSeries elsewhere(dir.path(), "victim");
+        elsewhere.add(0, "v.vtp");
+    }
+    std::filesystem::create_symlink(dir / "victim.pvd", dir / "run.pvd");
+    try {
+        PvdSeries series(dir.path(), "run");
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("symbolic link"), std::string::npos) << e.what();
+    }
+}
+
 TEST(PvdSeries, NothingIsWrittenUntilTheFirstAdd) {
     test::TempDir dir;
     PvdSeries series(dir.path(), "lazy");
