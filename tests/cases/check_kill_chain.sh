@@ -2,7 +2,8 @@
 # The restart contract under a chain of SIGKILLs: sphSolve with `startFrom: latestTime` on a
 # small Sod tube with checkpoints every few steps, killed $kills times at random moments (random
 # delays: some legs die before their first checkpoint, some between an output and the next
-# checkpoint, some in the middle of a write), then run to the end. The result must be the
+# checkpoint, some in the middle of a write; at least 10 kills should a leg finish first on a
+# machine that sped up), then run to the end. The result must be the
 # uninterrupted run's: the final checkpoint bit for bit, the .pvd byte for byte (each output
 # listed once, at its time, numbered as in one run) and every listed .vtp byte for byte.
 #   check_kill_chain.sh <bin dir> <source dir> <scratch dir> [kills]
@@ -32,25 +33,43 @@ start=$(ms)
 "$bin/sphSolve" -case "$work/whole/sod" > "$work/whole/log" 2>&1 || fail "the uninterrupted run failed: $(tail -3 "$work/whole/log")"
 wholeMs=$(( $(ms) - start ))
 
-chain=$work/chain/sod killed=0 legs=0 beforeCheckpoint=0
+chain=$work/chain/sod killed=0 legs=0 beforeCheckpoint=0 finished=
 while [ "$killed" -lt "$kills" ]; do
   legs=$((legs + 1))
   stamp=$(stat -c %Y.%i "$chain/checkpoint/latest.chk" 2>/dev/null || echo none)
   "$bin/sphSolve" -case "$chain" > "$work/chain/log.$legs" 2>&1 &
   pid=$!
-  # Random delay: half to all of the start-up time, plus up to 6 % of the stepping time. Some
-  # legs die starting up, most while stepping; none steps longer than 6 % of the run, so the
-  # $kills legs together cannot reach the end and every one of them is killed.
-  sleep "$(awk -v a=$RANDOM -v b=$RANDOM -v s="$startMs" -v w="$wholeMs" \
-    'BEGIN{printf "%.3f", (s * (0.5 + a / 65536) + b / 32768 * (w - s) * 0.06) / 1000}')"
+  # A random moment: one leg in four dies starting up (within the measured start-up time), the
+  # others after they begin stepping (sphSolve takes the case lock then, naming its pid), within
+  # 3 % of the stepping time: in a step, between an output and the next checkpoint, in the middle
+  # of a write. Together the legs step for about a fifth of the run, so (on a machine as fast as
+  # when it was measured) every one of them is killed.
+  if [ $((RANDOM % 4)) -eq 0 ]; then
+    delay=$(awk -v a=$RANDOM -v s="$startMs" 'BEGIN{printf "%.3f", s * a / 32768 / 1000}')
+  else
+    for _ in $(seq 3000); do
+      grep -q "^$pid " "$chain/.shizuku.lock" 2>/dev/null || ! kill -0 "$pid" 2>/dev/null && break
+      sleep 0.005
+    done
+    delay=$(awk -v b=$RANDOM -v s="$startMs" -v w="$wholeMs" 'BEGIN{printf "%.3f", b / 32768 * (w - s) * 0.03 / 1000}')
+  fi
+  sleep "$delay"
   kill -9 "$pid" 2>/dev/null
   wait "$pid"; rc=$?
-  [ "$rc" -eq 0 ] && fail "leg $legs finished before it was killed: too few kills ($killed); make the case longer"
+  if [ "$rc" -eq 0 ]; then # the machine sped up: the chain ends here, if it is long enough
+    [ "$killed" -ge 10 ] || fail "leg $legs finished before it was killed, after only $killed kills"
+    finished=$legs
+    break
+  fi
   [ "$rc" -eq 137 ] || fail "leg $legs failed (exit $rc): $(tail -3 "$work/chain/log.$legs")"
   killed=$((killed + 1))
   [ "$(stat -c %Y.%i "$chain/checkpoint/latest.chk" 2>/dev/null || echo none)" = "$stamp" ] && beforeCheckpoint=$((beforeCheckpoint + 1))
 done
-"$bin/sphSolve" -case "$chain" > "$work/chain/log.final" 2>&1 || fail "the final leg failed: $(tail -3 "$work/chain/log.final")"
+if [ -n "$finished" ]; then
+  mv "$work/chain/log.$finished" "$work/chain/log.final" && legs=$((legs - 1))
+else
+  "$bin/sphSolve" -case "$chain" > "$work/chain/log.final" 2>&1 || fail "the final leg failed: $(tail -3 "$work/chain/log.final")"
+fi
 resumed=$(for leg in $(seq "$legs") final; do grep -o "Restart from .* step [0-9]*" "$work/chain/log.$leg" | awk '{printf "%s ", $NF}' || printf -- "- "; done)
 echo "$killed kills in $legs legs ($beforeCheckpoint before writing a new checkpoint); steps the legs (and the final one) resumed from, - for none: $resumed"
 grep -q "Restart from" "$work/chain/log.final" || fail "the final leg did not restart from a checkpoint"

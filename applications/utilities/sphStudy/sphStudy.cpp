@@ -75,6 +75,15 @@ struct Table {
     }
 };
 
+// A file of the study, not read through a link out of it; refused with the reason.
+fs::path insideStudy(const fs::path& study, const std::string& relative) {
+    try {
+        return io::confined(study, relative, "study");
+    } catch (const io::OutsideRoot& e) {
+        throw InputError((study / relative).string(), 0, "", e.what());
+    }
+}
+
 // A study's output directory (runs/), made without following links; refused with the reason.
 fs::path outputDirectory(const fs::path& study, const char* name) {
     try {
@@ -142,7 +151,7 @@ int main(int argc, char** argv) {
     if (auto code = parseArguments(app, openFoamStyleArgs(argc, argv, {"case", "rerun"}))) return *code;
     return runReportingErrors([&] {
         fs::path dir = fs::absolute(studyDir);
-        Dictionary d = Dictionary::fromFile(dir / "system/studyDict");
+        Dictionary d = Dictionary::fromFile(insideStudy(dir, "system/studyDict"));
         io::CaseLock lock(dir, "sphStudy"); // one sweep at a time per study (its points lock their own)
         fs::path base = (dir / d.get<std::string>("case")).lexically_normal();
         if (!fs::exists(base / "system/controlDict")) {
@@ -188,7 +197,8 @@ int main(int argc, char** argv) {
             for (std::size_t i; (i = next++) < points.size();) {
                 fs::path runDir = study::pointDirectory(runs, points[i].name());
                 fs::path saved = runDir / "result.csv";
-                if (!restartAll && fs::exists(saved)) {
+                // Only a regular file counts (a link planted there is not read; the point runs again).
+                if (!restartAll && fs::is_regular_file(fs::symlink_status(saved))) {
                     std::istringstream in(readFile(saved));
                     Result& r = results[i];
                     in >> r.error >> r.wall >> r.steps >> r.particles >> r.particleStepsPerSecond >> r.peakMB;
