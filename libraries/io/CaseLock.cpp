@@ -52,11 +52,15 @@ CaseLock::CaseLock(const std::filesystem::path& dir, const std::string& program)
         if (err != EAGAIN && err != EACCES) {
             throw std::runtime_error(fmt::format("cannot lock '{}': {}", file.string(), std::strerror(err)));
         }
+        // The kernel's word for the pid; the file's for the program ("<pid> <program>").
+        const std::string pid = known ? std::to_string(holder.l_pid) : written.substr(0, written.find(' '));
+        const std::size_t space = written.find(' ');
+        const std::string program = space == std::string::npos ? "" : written.substr(space + 1);
         throw std::runtime_error(fmt::format(
             "the case '{}' is in use by process {}{}: it holds the lock '{}'. One process at a time writes into a "
             "case; wait for it to finish or stop it",
-            dir.string(), known ? std::to_string(holder.l_pid) : "(unknown pid)",
-            written.empty() ? "" : fmt::format(" ({})", written), file.string()));
+            dir.string(), pid.empty() ? "(unknown pid)" : pid, program.empty() ? "" : fmt::format(" ({})", program),
+            file.string()));
     }
     const std::string line = fmt::format("{} {}\n", ::getpid(), program);
     // Best effort: the lock holds without the pid in the file, and F_GETLK still names the holder.

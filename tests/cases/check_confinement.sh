@@ -103,7 +103,7 @@ second_writer_on_a_case_refused_with_the_pid)
     "$bin/$app" -case "$work/sod" > "$work/second.log" 2>&1 && fail "a second $app ran"
     took=$(( ($(date +%s%N) - start) / 1000000 ))
     cat "$work/second.log"
-    grep -q "is in use by process $first (" "$work/second.log" || fail "$app did not name the holder's pid $first"
+    grep -q "is in use by process $first (sphSolve): it holds the lock" "$work/second.log" || fail "$app did not name the holder's pid $first"
     [ "$took" -lt 5000 ] || fail "$app waited ${took} ms instead of refusing at once"
   done
   kill -0 "$first" 2>/dev/null || fail "the first run did not survive the second"
