@@ -90,8 +90,8 @@ fs::path outputDirectory(const fs::path& root, const fs::path& relative) {
             const int err = errno;
             struct stat st {};
             const bool link = ::fstatat(dir.fd, part.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISLNK(st.st_mode);
-            throw OutsideRoot(link ? fmt::format("'{}' is a symbolic link: output is written only into real "
-                                                 "directories of the case; remove the link",
+            throw OutsideRoot(link ? fmt::format("'{}' is a symbolic link: output goes only into real "
+                                                 "directories, never through a link; remove the link",
                                                  done.string())
                                    : fmt::format("cannot use '{}' as a directory: {}", (root / done).string(), std::strerror(err)));
         }

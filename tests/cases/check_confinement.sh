@@ -143,8 +143,14 @@ sphStudy_quote_label_dotdot_label_and_dotdot_set_key_refused)
   grep -qE "system/studyDict:7: '.*set\.\.\./\.\./\.\./victim\.yaml:a': .*leaves the case directory" "$work/log" || fail "'../' set key: $(cat "$work/log")"
   study "{label: ok, set: {\"$work/victim.yaml:a\": 2}}"
   grep -q "absolute path" "$work/log" || fail "absolute set key: $(cat "$work/log")"
-  [ "$(fingerprint "$work/victimdir"; md5sum < "$work/victim.yaml")" = "$before" ] || fail "something outside the study changed"
   [ ! -e "$work/study/runs" ] || fail "a refused study ran points"
+  # runs/ as a link out of the study: refused before any point is prepared (or removed).
+  sed -i "s|$work/victim.yaml:a\": 2|system/sphSchemes:kernel.type\": cubicSpline|" "$work/study/system/studyDict"
+  grep -q "kernel.type" "$work/study/system/studyDict" || fail "the studyDict edit did not apply"
+  ln -s "$work/victimdir" "$work/study/runs"
+  "$bin/sphStudy" -case "$work/study" > "$work/log" 2>&1 && fail "ran with runs/ a link"
+  grep -q "'runs' is a symbolic link" "$work/log" || fail "runs/ as a link: $(cat "$work/log")"
+  [ "$(fingerprint "$work/victimdir"; md5sum < "$work/victim.yaml")" = "$before" ] || fail "something outside the study changed"
   ;;
 sphInit_and_sphSample_paths_outside_refused)
   # sphInit's 0/ and sphSample's postProcessing/ as links out, a planted errors.csv link and a
