@@ -1,4 +1,4 @@
-foreach(app solvers/sphSolve utilities/sphInit utilities/sphSample utilities/sphStudy)
+foreach(app solvers/sphSolve utilities/sphInit utilities/sphSample utilities/sphStudy utilities/sphEdit)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
     add_subdirectory(${app})
   endif()

@@ -1,7 +1,6 @@
 #pragma once
 // What every Shizuku application does around its own work: parse OpenFOAM-style options with
-// CLI11, and turn errors into one clear message and an exit code
-// (2: bad input, 3: the run went unstable, 1: anything else).
+// CLI11, and turn errors into one clear message and an exit code (exitCode below).
 #include "OpenFoamStyleArgs.hpp"
 #include "core/Error.hpp"
 
@@ -12,6 +11,18 @@
 #include <optional>
 
 namespace shizuku {
+
+// The exit codes of every application (README.md, "Applications").
+namespace exitCode {
+inline constexpr int ok = 0;
+inline constexpr int other = 1;    // any other error (a file that cannot be written, ...)
+inline constexpr int badInput = 2; // InputError: a case or option that is wrong, named with file, line, key
+inline constexpr int unstable = 3; // RunError: the run went unstable (the watchdog stopped it; see crash/)
+// Stopped on request (SIGINT, SIGTERM or the case's `stop` file) after writing an output and a
+// checkpoint: continue with `startFrom: latestTime`. A second signal while stopping kills at
+// once (then the shell's 128 + signal, e.g. 130 or 143, and the previous checkpoint).
+inline constexpr int stopped = 4;
+} // namespace exitCode
 
 // Parses argv (after "-name" -> "--name" for `longNames`); returns an exit code if the
 // application should stop now (help printed or a usage error).
@@ -30,13 +41,13 @@ template <class Body> int runReportingErrors(Body&& body) {
         return body();
     } catch (const InputError& e) {
         fmt::print(stderr, "Input error: {}\n", e.what());
-        return 2;
+        return exitCode::badInput;
     } catch (const RunError& e) {
         fmt::print(stderr, "Run stopped: {}\n", e.what());
-        return 3;
+        return exitCode::unstable;
     } catch (const std::exception& e) {
         fmt::print(stderr, "Error: {}\n", e.what());
-        return 1;
+        return exitCode::other;
     }
 }
 

@@ -32,6 +32,18 @@ void loadPlugin(const std::string& library, const std::filesystem::path& caseDir
     loaded().push_back(chosen);
 }
 
+std::string missingPluginHint(const std::string& name) {
+    if (loaded().empty()) {
+        return fmt::format(". If '{}' comes from a plugin library, list it in system/controlDict "
+                           "(libs: [libMyModels.so]) or give it with -lib",
+                           name);
+    }
+    std::string libs;
+    for (const auto& l : loaded()) libs += (libs.empty() ? "" : ", ") + l;
+    return fmt::format(". None of the loaded plugin libraries ({}) provides '{}': is another one missing from libs:?",
+                       libs, name);
+}
+
 void loadPlugins(const Dictionary& controlDict, const std::filesystem::path& caseDir) {
     auto libs = controlDict.get<std::vector<std::string>>("libs", {});
     for (const auto& lib : libs) loadPlugin(lib, caseDir, controlDict, "libs");

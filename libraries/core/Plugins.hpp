@@ -16,5 +16,8 @@ void loadPlugin(const std::string& library, const std::filesystem::path& caseDir
                 const Dictionary& where, const std::string& key);
 // Libraries loaded so far (for the start-up log).
 const std::vector<std::string>& loadedPlugins();
+// Appended to "unknown <family> type 'name'": the model may come from a plugin library that the
+// case does not list (none loaded) or that is not among the loaded ones.
+std::string missingPluginHint(const std::string& name);
 
 } // namespace shizuku

@@ -8,6 +8,7 @@
 //
 // Every registry also enters itself in RegistryIndex, which `sphSolve -list` and `-help` read.
 #include "core/Params.hpp"
+#include "core/Plugins.hpp"
 
 #include <fmt/format.h>
 
@@ -86,9 +87,9 @@ public:
         std::string type = dict.get<std::string>(typeKey);
         auto it = entries_.find(type);
         if (it == entries_.end()) {
-            throw dict.error(typeKey, fmt::format("unknown {} type '{}'{}. Valid {} types: {}", family_, type,
-                                                  didYouMean(type, names()), family_,
-                                                  joinNames(names())));
+            throw dict.error(typeKey, fmt::format("unknown {} type '{}'{}. Valid {} types: {}{}", family_, type,
+                                                  didYouMean(type, names()), family_, joinNames(names()),
+                                                  missingPluginHint(type)));
         }
         return it->second;
     }
@@ -105,8 +106,9 @@ public:
                                  std::vector<std::string> extraKeys, Args... args) const {
         auto it = entries_.find(name);
         if (it == entries_.end()) {
-            throw dict.error(fmt::format("unknown {} type '{}'{}. Valid {} types: {}", family_, name,
-                                         didYouMean(name, names()), family_, joinNames(names())));
+            throw dict.error(fmt::format("unknown {} type '{}'{}. Valid {} types: {}{}", family_, name,
+                                         didYouMean(name, names()), family_, joinNames(names()),
+                                         missingPluginHint(name)));
         }
         Params p(dict, it->second.params, fmt::format("{} '{}'", family_, name), std::move(extraKeys));
         return it->second.make(p, std::forward<Args>(args)...);

@@ -4,6 +4,7 @@
 // so it allocates no field and costs no time.
 #include "core/Registry.hpp"
 #include "formulations/common/StepContext.hpp"
+#include "neighbours/Domain.hpp"
 
 #include <limits>
 #include <string>
@@ -34,6 +35,9 @@ public:
     // that remembers something between evaluations (the time of the last one) takes it from the
     // restored particles and time here.
     virtual void restored(const StepContext& ctx) {}
+    // What the user should know about this effect in this domain ("" if nothing): a warning
+    // logged when the case is assembled and repeated under the final report's conservation line.
+    virtual std::string domainCaveat(const Domain& domain) const { return ""; }
     // The largest time step this effect allows (e.g. a heating time scale).
     virtual double maxTimestep(const StepContext& ctx) const { return std::numeric_limits<double>::infinity(); }
     // Individual time steps: an evaluation computes only the particles of ctx.active (the others

@@ -7,6 +7,8 @@
 #include "io/PvdSeries.hpp"
 #include "io/VtpReader.hpp"
 #include "io/VtpWriter.hpp"
+#include "simulation/EtaEstimate.hpp"
+#include "simulation/StopRequest.hpp"
 #include "simulation/Watchdog.hpp"
 
 #include <fmt/format.h>
@@ -91,6 +93,11 @@ Simulation::Simulation(const Case& c) : case_(c) {
     for (const auto& name : physics.keys()) {
         effects_.push_back(effectRegistry().create(physics.sub(name), dim_));
         effectNames_.push_back(name);
+        std::string caveat = effects_.back()->domainCaveat(domain_);
+        if (!caveat.empty()) {
+            spdlog::warn("constant/physics '{}': {}", name, caveat);
+            caveats_ += fmt::format("      '{}': {}\n", name, caveat);
+        }
     }
     blocks_ = integrator_->blockTimeSteps();
     if (blocks_) {
@@ -365,9 +372,10 @@ double Simulation::blockStep(double until) {
 
 double Simulation::step(double until) {
     initialise();
-    if (blocks_) return blockStep(until);
+    if (blocks_) return chosenDt_ = blockStep(until);
     double dt = timestep();
     checkTimestep(dt, particles_, pairs_, steps_, time_, case_.dir() / "crash");
+    chosenDt_ = dt;
     // Land exactly on `until` instead of overshooting it by a sliver.
     if (time_ + dt >= until || time_ + 1.5 * dt > until) dt = std::min(dt, until - time_);
     const double start = wallSeconds();
@@ -458,13 +466,14 @@ std::string Simulation::finalReport() const {
                      e0 != 0 ? (now.energy() - e0) / std::abs(e0) : now.energy() - e0);
     for (int k = 0; k < dim_; ++k) s += fmt::format("{}{:.3e}", k ? ", " : "", now.momentum[k]);
     s += ")\n";
+    s += caveats_;
     if (blocks_) s += blocks_->statistics(particles_) + "\n";
     std::string stats = formulation_->statistics();
     if (!stats.empty()) s += stats + "\n";
     return s;
 }
 
-void Simulation::run() {
+bool Simulation::run() {
     spdlog::info("{}", pipeline());
     initialise();
     const bool byTime = control_.writeControl == "runTime" && control_.writeInterval > 0;
@@ -476,9 +485,11 @@ void Simulation::run() {
     double nextCheckpoint = control_.checkpointInterval > 0 ? time_ + control_.checkpointInterval
                                                             : std::numeric_limits<double>::infinity();
     restoreSchedule(nextWrite, nextCheckpoint);
-    const double t0 = time_, wall0 = wallSeconds();
+    const double wall0 = wallSeconds();
     double lastProgress = wall0;
     std::uint64_t stepsAtStart = steps_;
+    EtaEstimate eta(control_.endTime, wall0);
+    std::string stopReason;
     while (time_ < control_.endTime * (1 - 1e-14) && (control_.maxSteps == 0 || steps_ < static_cast<std::uint64_t>(control_.maxSteps))) {
         double until = std::min(control_.endTime, nextWrite);
         double dt = step(until);
@@ -495,12 +506,17 @@ void Simulation::run() {
         double now = wallSeconds();
         if (now - lastProgress >= control_.progressSeconds || wrote) {
             double rate = (steps_ - stepsAtStart) / std::max(now - wall0, 1e-9);
-            double eta = (control_.endTime - time_) / std::max(time_ - t0, 1e-300) * (now - wall0);
-            spdlog::info("step {:>7}  t = {:<12.6g} dt = {:<11.4e} {:8.1f} steps/s  ETA {:.1f} s{}{}", steps_, time_, dt,
-                         rate, eta, blocks_ ? "  " + blocks_->progress(particles_) : std::string(),
-                         wrote ? "  [output]" : "");
+            const auto left = eta.update(time_, now, steps_ - stepsAtStart);
+            // The time step the criteria chose; a step shortened to land on an output says so.
+            std::string step = fmt::format("dt = {:<11.4e}", chosenDt_);
+            if (dt < chosenDt_) step += fmt::format(" (this step {:.3g}, shortened to land on the output time)", dt);
+            spdlog::info("step {:>7}  t = {:<12.6g} {} {:8.1f} steps/s  ETA {}{}{}", steps_, time_, step, rate,
+                         left ? fmt::format("{:.0f} s", *left) : std::string("--"),
+                         blocks_ ? "  " + blocks_->progress(particles_) : std::string(), wrote ? "  [output]" : "");
             lastProgress = now;
         }
+        stopReason = stopRequested(case_.dir());
+        if (!stopReason.empty()) break;
     }
     if (writes && (!byTime || series_ == nullptr || series_->entries().empty() ||
                    series_->entries().back().time < time_)) {
@@ -509,6 +525,11 @@ void Simulation::run() {
     saveCheckpoint(nextWrite, nextCheckpoint); // always one at the end, to continue the run from
     spdlog::info("End at t = {:.9g} after {} steps.\n{}", time_, steps_, finalReport());
     if (series_) spdlog::info("ParaView: {}", fs::absolute(series_->path()).lexically_normal().string());
+    if (stopReason.empty()) return true;
+    spdlog::warn("Stopped early at t = {:.9g} (endTime {:g}): {}. Output and checkpoint written; set startFrom: "
+                 "latestTime in system/controlDict to continue.",
+                 time_, control_.endTime, stopReason);
+    return false;
 }
 
 } // namespace shizuku

@@ -51,8 +51,10 @@ public:
     void initialise();
     // One step of the integrator with the stable time step clipped to `until`.
     double step(double until);
-    // To endTime, writing output when due; logs progress and the final report.
-    void run();
+    // To endTime, writing output when due; logs progress and the final report. False when it
+    // stopped early on request (StopRequest.hpp: a signal or the case's `stop` file), after
+    // writing an output and a checkpoint at the time reached.
+    bool run();
 
     void computeRates();
 
@@ -116,6 +118,7 @@ private:
     std::unique_ptr<Integrator> integrator_;
     std::vector<std::unique_ptr<Effect>> effects_;
     std::vector<std::string> effectNames_;
+    std::string caveats_; // the effects' domainCaveat()s, for the final report
     Materials materials_;
     Domain domain_;
     SmoothingLengthSettings hSettings_;
@@ -131,6 +134,7 @@ private:
     std::vector<EvolvedField> evolved_;
     std::unique_ptr<PvdSeries> series_;
     double time_ = 0;
+    double chosenDt_ = 0; // the last step's dt as the criteria chose it, before landing on an output
     std::uint64_t steps_ = 0;
     std::uint64_t pairCount_ = 0; // summed over rate evaluations
     std::uint64_t evaluations_ = 0;

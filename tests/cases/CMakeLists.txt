@@ -1,6 +1,6 @@
 # Whole-case tests: tutorials run in-process at test resolution, checked against exact solutions.
 shizuku_test(test_cases SOURCES SodTest.cpp CaseErrorsTest.cpp EffectsTest.cpp RestartTest.cpp HeatingCoolingTest.cpp
-  ThreadDeterminismTest.cpp ViscositySwitchTest.cpp SquareTest.cpp IndividualTimeStepsTest.cpp
+  ThreadDeterminismTest.cpp ViscositySwitchTest.cpp SquareTest.cpp IndividualTimeStepsTest.cpp GracefulStopTest.cpp
   LIBS Shizuku::simulation Shizuku::init Shizuku::exact LABELS case)
 
 # The installed binaries: every built-in model is visible (the --as-needed linker trap), and the
@@ -21,3 +21,10 @@ set_tests_properties(tutorial_sod_allrun PROPERTIES LABELS "case;tutorial" FIXTU
 add_test(NAME study_sod_two_points
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_study.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/study)
 set_tests_properties(study_sod_two_points PROPERTIES LABELS "case" PASS_REGULAR_EXPRESSION "study ok")
+
+# The applications' command lines: help text, plugin hints, the periodic-gravity warning, the
+# progress line.
+add_test(NAME cli_help_hints_and_progress
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/tutorial-runs/cli)
+set_tests_properties(cli_help_hints_and_progress PROPERTIES LABELS case PASS_REGULAR_EXPRESSION "cli ok")

@@ -18,6 +18,16 @@ plugin="$work/build/libmurnaghanEOS.so"
 cp -r "$tutorial/case" "$work/case"
 rm -rf "$work/case/0" "$work/case/VTK" "$work/case/checkpoint" "$work/case"/log.*   # a source tree that has been run
 "$prefix/bin/sphInit" -case "$work/case"
+
+# (a2) with -case, -list and -help load the case's libs: (no -lib needed)
+"$prefix/bin/sphSolve" -case "$work/case" -list | grep -E "^  murnaghan " || { echo "-case -list lacks murnaghan"; exit 1; }
+"$prefix/bin/sphSolve" -case "$work/case" -help eos murnaghan | grep -E "K0" ||
+  { echo "-case -help eos murnaghan does not print its parameters"; exit 1; }
+# (a3) a name that none of the listed plugin libraries provides says so
+cp -r "$work/case" "$work/misspelt"
+sed -i 's/type: murnaghan/type: murnagham/' "$work/misspelt/constant/materials"
+out=$("$prefix/bin/sphSolve" -case "$work/misspelt" -validate 2>&1) && { echo "a misspelt plugin model was accepted"; exit 1; }
+grep -F "None of the loaded plugin libraries" <<<"$out" || { echo "$out"; echo "no hint at the plugin libraries"; exit 1; }
 log="$work/case/log.sphSolve"
 "$prefix/bin/sphSolve" -case "$work/case" > "$log" 2>&1 || { cat "$log"; echo "sphSolve failed"; exit 1; }
 grep -E "^  material 0 .*: murnaghan \(" "$log" || { cat "$log"; echo "the pipeline does not name murnaghan"; exit 1; }

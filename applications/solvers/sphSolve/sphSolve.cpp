@@ -1,5 +1,6 @@
 // sphSolve: runs one case directory (system/, constant/, 0/) and writes VTK/<case>.pvd.
-//   sphSolve [-case DIR] [-validate] [-list] [-help FAMILY NAME] [-threads N]
+//   sphSolve [-case DIR] [-validate] [-list] [-help [FAMILY [NAME]]] [-threads N]
+// Exit codes: ApplicationMain.hpp (4: stopped on request by a signal or the case's `stop` file).
 #include "../../common/ApplicationMain.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
@@ -8,6 +9,7 @@
 #include "exact/ExactRegistry.hpp"
 #include "init/Shape.hpp"
 #include "simulation/Simulation.hpp"
+#include "simulation/StopRequest.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -17,6 +19,7 @@
 #include <iostream>
 
 using namespace shizuku;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -47,12 +50,20 @@ int helpModel(const std::vector<std::string>& what) {
     for (const auto& m : models) names.push_back(m.name);
     auto it = std::find_if(models.begin(), models.end(), [&](const ModelInfo& m) { return m.name == what[1]; });
     if (it == models.end()) {
-        fmt::print(stderr, "unknown {} '{}'{}. Valid: {}\n", what[0], what[1], didYouMean(what[1], names),
-                   joinNames(names));
+        fmt::print(stderr, "unknown {} '{}'{}. Valid: {}{}\n", what[0], what[1], didYouMean(what[1], names),
+                   joinNames(names), missingPluginHint(what[1]));
         return 2;
     }
     fmt::print("{} {}: {}\nparameters:\n{}", what[0], it->name, it->description, describeParams(it->params));
     return 0;
+}
+
+// -list and -help with a case (-case DIR or ./system/controlDict) show its plugins' models too.
+void loadCasePlugins(const fs::path& caseDir, bool named) {
+    const fs::path control = caseDir / "system/controlDict";
+    if (!named && !fs::exists(control)) return;
+    if (!fs::exists(control)) throw InputError(control.string(), 0, "", "missing case file 'system/controlDict'");
+    loadPlugins(Dictionary::fromFile(control), caseDir);
 }
 
 } // namespace
@@ -62,28 +73,32 @@ int main(int argc, char** argv) {
     linkInitLibrary();
     linkExactLibrary();
     setupLogging();
-    CLI::App app{"sphSolve: run a Shizuku SPH case directory"};
+    CLI::App app{"sphSolve: run a Shizuku SPH case directory", "sphSolve"};
     std::string caseDir = ".";
     bool validate = false, list = false;
     std::vector<std::string> help;
     int threads = 0;
     std::vector<std::string> libs;
-    app.add_option("-c,--case", caseDir, "case directory (default: current directory)");
-    app.add_option("case_dir", caseDir, "case directory (positional form of -case)");
+    useOpenFoamStyleHelp(app, {{"help-model", "help"}});
+    app.add_option("-c,--case", caseDir, "case directory (default: current directory)")->option_text("DIR");
+    app.add_option("case_dir", caseDir, "case directory (positional form of -case)")->option_text("DIR");
     app.add_flag("--validate", validate, "read and check the whole case, build every model, do not run");
-    app.add_flag("-l,--list", list, "list every registered model by family");
-    app.add_option("--help-model", help, "parameters of one model: -help FAMILY NAME")->expected(0, 2);
+    app.add_flag("-l,--list", list, "list every registered model by family (with the case's plugins, libs:)");
+    app.add_option("--help-model", help, "the families; a family's models; a model's parameters (with the case's plugins)")
+        ->expected(0, 2)
+        ->option_text("[FAMILY [NAME]]");
     app.add_option("-t,--threads", threads, "OpenMP threads (overrides controlDict)");
-    app.add_option("--lib", libs, "load a plugin library before listing/help (like controlDict libs)");
+    app.add_option("--lib", libs, "load a plugin library before listing/help (like controlDict libs)")
+        ->option_text("FILE.so");
     auto args = openFoamStyleArgs(argc, argv, {"case", "validate", "list", "threads", "lib"});
-    // `-help` alone is CLI11's help; `-help FAMILY NAME` asks for a model's parameters.
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "-help" && i + 1 < args.size()) args[i] = "--help-model";
+    // `-help` alone is CLI11's help; `-help FAMILY [NAME]` asks for a family's models or a model's parameters.
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+        if (args[i] == "--help" && args[i + 1][0] != '-') args[i] = "--help-model";
     }
-    if (std::find(args.begin(), args.end(), "-help") != args.end()) std::replace(args.begin(), args.end(), std::string("-help"), std::string("--help"));
     if (auto code = parseArguments(app, args)) return *code;
     return runReportingErrors([&] {
         for (const auto& lib : libs) loadPlugin(lib, caseDir, Dictionary::fromString("", "command line"), "lib");
+        if (list || app.count("--help-model")) loadCasePlugins(caseDir, app.count("--case") + app.count("case_dir") > 0);
         if (list) {
             listModels();
             return 0;
@@ -98,7 +113,7 @@ int main(int argc, char** argv) {
             fmt::print("Case {} is valid.\n", c.name());
             return 0;
         }
-        sim.run();
-        return 0;
+        installStopSignalHandlers();
+        return sim.run() ? exitCode::ok : exitCode::stopped;
     });
 }

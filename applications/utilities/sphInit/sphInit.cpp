@@ -22,9 +22,10 @@ int main(int argc, char** argv) {
     linkBuiltinModels();
     linkInitLibrary();
     setupLogging();
-    CLI::App app{"sphInit: build initial particles from system/initDict into 0/particles.vtp"};
+    CLI::App app{"sphInit: build initial particles from system/initDict into 0/particles.vtp", "sphInit"};
+    useOpenFoamStyleHelp(app);
     std::string caseDir = ".";
-    app.add_option("-c,--case", caseDir, "case directory (default: current directory)");
+    app.add_option("-c,--case", caseDir, "case directory (default: current directory)")->option_text("DIR");
     app.add_option("case_dir", caseDir, "case directory");
     if (auto code = parseArguments(app, openFoamStyleArgs(argc, argv, {"case"}))) return *code;
     return runReportingErrors([&] {

@@ -78,12 +78,13 @@ RadialParts radialParts(const Particles& p, std::size_t i, int dim, const std::a
 
 int main(int argc, char** argv) {
     linkExactLibrary();
-    CLI::App app{"sphSample: errors of a case's output against an exact solution"};
+    CLI::App app{"sphSample: errors of a case's output against an exact solution", "sphSample"};
+    useOpenFoamStyleHelp(app);
     std::string caseDir = ".";
     double time = std::numeric_limits<double>::quiet_NaN();
-    app.add_option("-c,--case", caseDir, "case directory");
+    app.add_option("-c,--case", caseDir, "case directory")->option_text("DIR");
     app.add_option("case_dir", caseDir, "case directory");
-    app.add_option("--time", time, "output time to sample (nearest written; default: the latest)");
+    app.add_option("--time", time, "output time to sample (nearest written; default: the latest)")->option_text("T");
     if (auto code = parseArguments(app, openFoamStyleArgs(argc, argv, {"case", "time"}))) return *code;
     return runReportingErrors([&] {
         Case c(caseDir);

@@ -1,3 +1,3 @@
-add_executable(sphStudy sphStudy.cpp CaseEdit.cpp)
+add_executable(sphStudy sphStudy.cpp ../../common/CaseEdit.cpp)
 target_link_libraries(sphStudy PRIVATE Shizuku::core CLI11::CLI11 yaml-cpp)
 install(TARGETS sphStudy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,7 +17,7 @@
 // result.csv exists is not run again, so an interrupted sweep resumes where it stopped.
 // Writes study.csv and study.md (one row per point) in the study directory.
 #include "../../common/ApplicationMain.hpp"
-#include "CaseEdit.hpp"
+#include "../../common/CaseEdit.hpp"
 #include "core/Dictionary.hpp"
 
 #include <fmt/format.h>
@@ -145,10 +145,11 @@ Result runPoint(const fs::path& base, const fs::path& dir, const Point& pt, cons
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"sphStudy: accuracy against cost over a sweep of one case"};
+    CLI::App app{"sphStudy: accuracy against cost over a sweep of one case", "sphStudy"};
+    useOpenFoamStyleHelp(app);
     std::string studyDir = ".";
     bool restartAll = false;
-    app.add_option("-c,--case", studyDir, "study directory (holding system/studyDict)");
+    app.add_option("-c,--case", studyDir, "study directory (holding system/studyDict)")->option_text("DIR");
     app.add_option("study_dir", studyDir, "study directory");
     app.add_flag("--rerun", restartAll, "run every point again instead of resuming");
     if (auto code = parseArguments(app, openFoamStyleArgs(argc, argv, {"case", "rerun"}))) return *code;

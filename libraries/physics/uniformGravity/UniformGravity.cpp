@@ -29,6 +29,20 @@ public:
         }
     }
     std::string individualTimeStepsLimitation() const override { return ""; }
+    // The dynamics are fine (every particle feels g), but -m g.x jumps by m g L where a particle
+    // wraps across a periodic direction along g: the energy budget then changes for no reason.
+    std::string domainCaveat(const Domain& domain) const override {
+        std::string along;
+        for (int k = 0; k < domain.dim; ++k) {
+            if (domain.periodic[k] && g_[k] != 0) along += fmt::format("{}{}", along.empty() ? "" : ", ", "xyz"[k]);
+        }
+        if (along.empty()) return "";
+        return fmt::format("g has a component along the periodic direction(s) {}: the potential energy -m g.x is not "
+                           "defined across the wrap (a particle leaving at one end re-enters at the other with its "
+                           "potential changed by m g L), so the total energy's relative change in the final report "
+                           "does not measure conservation",
+                           along);
+    }
     double potentialEnergy(const Particles& p) const override {
         const double* m = p.scalar(field::mass);
         double e = 0;

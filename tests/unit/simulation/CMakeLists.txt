@@ -1,0 +1,1 @@
+shizuku_test(test_simulation SOURCES EtaEstimateTest.cpp LIBS Shizuku::simulation)
