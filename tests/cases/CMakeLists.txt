@@ -22,6 +22,29 @@ add_test(NAME study_sod_two_points
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_study.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/study)
 set_tests_properties(study_sod_two_points PROPERTIES LABELS "case" PASS_REGULAR_EXPRESSION "study ok")
 
+# Every tutorial as a user takes it: copied under another name to another place, ./Allrun -quick
+# (a few seconds each), then its main outputs. The plugin tutorial's is in tests/plugins.
+function(tutorial_quick NAME DIR)
+  add_test(NAME tutorial_quick_${NAME}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tutorial_quick.sh ${CMAKE_BINARY_DIR}/bin
+            ${PROJECT_SOURCE_DIR}/tutorials/${DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/quick/${NAME} ${ARGN})
+  set_tests_properties(tutorial_quick_${NAME} PROPERTIES LABELS tutorial TIMEOUT 180
+    PASS_REGULAR_EXPRESSION "tutorial quick ok")
+endfunction()
+tutorial_quick(sod shockTube/sod quick/VTK/quick.pvd quick/postProcessing/sample/errors.csv py:quick/sod_profiles.png)
+tutorial_quick(stillTank freeSurface/stillTank quick/VTK/quick.pvd py:quick/stillTank.png)
+tutorial_quick(damBreak freeSurface/damBreak runs/a20/VTK/a20.pvd py:damBreak.png)
+tutorial_quick(hydrostaticColumn freeSurface/hydrostaticColumn runs/standardSPH/VTK/standardSPH.pvd
+  runs/standardSPH-hydrostatic/VTK/standardSPH-hydrostatic.pvd py:column_profiles.png)
+tutorial_quick(twoFluids multiMaterial/twoFluids quick/VTK/quick.pvd py:quick/twoFluids.md)
+tutorial_quick(squareTest contact/squareTest runs/disph/VTK/disph.pvd py:runs/squareTest.md py:runs/squareTest_history.png)
+tutorial_quick(kelvinHelmholtz instability/kelvinHelmholtz runs/volume_32/VTK/volume_32.pvd py:runs/kelvinHelmholtz.md)
+tutorial_quick(studySod studies/accuracyCost/sod quick/study.csv quick/study.md py:quick/study.png)
+tutorial_quick(studyGresho studies/accuracyCost/gresho quick/study.csv quick/study.md py:quick/study.png)
+tutorial_quick(studySedov studies/accuracyCost/sedov quick/study.csv quick/study.md py:quick/study.png)
+tutorial_quick(individualTimeSteps studies/individualTimeSteps/sedov2D runs/itsLimiter/VTK/itsLimiter.pvd
+  py:runs/results.md)
+
 # The applications' command lines: help text, plugin hints, the periodic-gravity warning, the
 # progress line.
 add_test(NAME cli_help_hints_and_progress

@@ -24,3 +24,12 @@ add_test(NAME case_two_fluids
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_fluids.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/case-runs $<TARGET_FILE:checkOutput>)
 set_tests_properties(case_two_fluids PROPERTIES LABELS case TIMEOUT 120)
+
+# The plugin tutorial's ./Allrun -quick from a renamed copy elsewhere (tests/cases/check_tutorial_quick.sh),
+# against the scratch install: it builds its plugin with CMake against that prefix.
+add_test(NAME tutorial_quick_customEOS
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cases/check_tutorial_quick.sh ${PLUGIN_PREFIX}/bin
+          ${PROJECT_SOURCE_DIR}/tutorials/plugins/customEOS ${CMAKE_BINARY_DIR}/tutorial-runs/quick/customEOS
+          build/libmurnaghanEOS.so quick/VTK/quick.pvd)
+set_tests_properties(tutorial_quick_customEOS PROPERTIES LABELS "tutorial;plugin" FIXTURES_REQUIRED shizukuInstalled
+  TIMEOUT 180 PASS_REGULAR_EXPRESSION "tutorial quick ok")
