@@ -508,9 +508,9 @@ bool Simulation::run() {
             double rate = (steps_ - stepsAtStart) / std::max(now - wall0, 1e-9);
             const auto left = eta.update(time_, now, steps_ - stepsAtStart);
             // The time step the criteria chose; a step shortened to land on an output says so.
-            std::string step = fmt::format("dt = {:<11.4e}", chosenDt_);
+            std::string step = fmt::format("dt = {:.4e}", chosenDt_);
             if (dt < chosenDt_) step += fmt::format(" (this step {:.3g}, shortened to land on the output time)", dt);
-            spdlog::info("step {:>7}  t = {:<12.6g} {} {:8.1f} steps/s  ETA {}{}{}", steps_, time_, step, rate,
+            spdlog::info("step {:>7}  t = {:<12.6g} {:<16} {:8.1f} steps/s  ETA {}{}{}", steps_, time_, step, rate,
                          left ? fmt::format("{:.0f} s", *left) : std::string("--"),
                          blocks_ ? "  " + blocks_->progress(particles_) : std::string(), wrote ? "  [output]" : "");
             lastProgress = now;
