@@ -20,7 +20,7 @@
 // is only read (its system/ and constant/ copied, links copied as links).
 // Writes study.csv and study.md (one row per point) in the study directory.
 #include "../../common/ApplicationMain.hpp"
-#include "CaseEdit.hpp"
+#include "../../common/CaseEdit.hpp"
 #include "PointProcess.hpp"
 #include "StudyPaths.hpp"
 #include "core/Dictionary.hpp"
@@ -142,10 +142,11 @@ Result runPoint(const fs::path& base, const fs::path& dir, const Point& pt, cons
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"sphStudy: accuracy against cost over a sweep of one case"};
+    CLI::App app{"sphStudy: accuracy against cost over a sweep of one case", "sphStudy"};
+    useOpenFoamStyleHelp(app);
     std::string studyDir = ".";
     bool restartAll = false;
-    app.add_option("-c,--case", studyDir, "study directory (holding system/studyDict)");
+    app.add_option("-c,--case", studyDir, "study directory (holding system/studyDict)")->option_text("DIR");
     app.add_option("study_dir", studyDir, "study directory");
     app.add_flag("--rerun", restartAll, "run every point again instead of resuming");
     if (auto code = parseArguments(app, openFoamStyleArgs(argc, argv, {"case", "rerun"}))) return *code;
