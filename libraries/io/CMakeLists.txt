@@ -1,6 +1,6 @@
 # VTK stays a private dependency: the public headers speak only Particles and std types, so
 # libraries that write output do not inherit VTK's include paths or link line.
 shizuku_library(Io
-  SOURCES AtomicFile.cpp VtkMessages.cpp VtpWriter.cpp VtpReader.cpp AppendedDataCheck.cpp PvdSeries.cpp CsvWriter.cpp
+  SOURCES AtomicFile.cpp VtkMessages.cpp VtpWriter.cpp VtpReader.cpp AppendedDataCheck.cpp PvdSeries.cpp CsvWriter.cpp CsvSeries.cpp
   DEPENDS Shizuku::core
   PRIVATE_DEPENDS VTK::CommonCore VTK::CommonDataModel VTK::IOXML fmt::fmt)

@@ -33,12 +33,18 @@ std::string formatCsv(const std::vector<std::string>& header, const std::vector<
             throw std::invalid_argument(
                 fmt::format("CSV row {} has {} values but the header has {} columns", i, rows[i].size(), header.size()));
         }
-        for (std::size_t j = 0; j < rows[i].size(); ++j) {
-            if (j) out += ',';
-            out += fmt::format("{:.17g}", rows[i][j]);
-        }
-        out += '\n';
+        out += formatCsvRow(rows[i]);
     }
+    return out;
+}
+
+std::string formatCsvRow(const std::vector<double>& row) {
+    std::string out;
+    for (std::size_t j = 0; j < row.size(); ++j) {
+        if (j) out += ',';
+        out += fmt::format("{:.17g}", row[j]);
+    }
+    out += '\n';
     return out;
 }
 

@@ -15,4 +15,7 @@ void writeCsv(const std::filesystem::path& file, const std::vector<std::string>&
 // The same text, for callers that print or append it themselves.
 std::string formatCsv(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows);
 
+// One data line ("v0,v1,...\n", %.17g), for series that grow a row at a time (CsvSeries.hpp).
+std::string formatCsvRow(const std::vector<double>& row);
+
 } // namespace shizuku

@@ -21,11 +21,12 @@ Case::Case(const fs::path& dir) : dir_(dir) {
     controlDict_ = read("system/controlDict");
     schemes_ = read("system/sphSchemes");
     materials_ = read("constant/materials");
-    if (fs::exists(dir / "constant/physics")) {
-        physics_ = Dictionary::fromFile(dir / "constant/physics");
-    } else {
-        physics_ = Dictionary::fromString("", (dir / "constant/physics").string());
-    }
+    // Optional dictionaries: an absent file reads as empty.
+    auto optional = [&](const char* rel) {
+        return fs::exists(dir / rel) ? Dictionary::fromFile(dir / rel) : Dictionary::fromString("", (dir / rel).string());
+    };
+    physics_ = optional("constant/physics");
+    functions_ = optional("system/functions");
 }
 
 std::string Case::name() const {
@@ -46,7 +47,9 @@ void Case::requireAllRead() const {
 std::string Case::dump() const {
     std::string out;
     for (auto [name, d] : {std::pair{"system/controlDict", &controlDict_}, std::pair{"system/sphSchemes", &schemes_},
-                           std::pair{"constant/materials", &materials_}, std::pair{"constant/physics", &physics_}}) {
+                           std::pair{"constant/materials", &materials_}, std::pair{"constant/physics", &physics_},
+                           std::pair{"system/functions", &functions_}}) {
+        if (d == &functions_ && d->keys().empty()) continue; // only cases that list functions
         out += fmt::format("# {}\n---\n{}\n", name, d->dump());
     }
     return out;

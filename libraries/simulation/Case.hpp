@@ -1,6 +1,7 @@
 #pragma once
 // A case directory (OpenFOAM layout, see ARCHITECTURE.md):
 //   system/controlDict  system/sphSchemes  system/initDict  constant/materials  constant/physics
+//   system/functions (optional)
 // Case reads the dictionaries; it knows nothing of what they select.
 #include "core/Dictionary.hpp"
 
@@ -21,6 +22,8 @@ public:
     const Dictionary& schemes() const { return schemes_; }
     const Dictionary& materials() const { return materials_; }
     const Dictionary& physics() const { return physics_; }
+    // system/functions: the run-time functions (probes; functions/RunFunction.hpp), empty if absent.
+    const Dictionary& functions() const { return functions_; }
     // system/initDict, read on demand (only sphInit needs it).
     Dictionary initDict() const;
     // Path relative to the case, e.g. file("0/particles.vtp").
@@ -32,7 +35,7 @@ public:
 
 private:
     std::filesystem::path dir_;
-    Dictionary controlDict_, schemes_, materials_, physics_;
+    Dictionary controlDict_, schemes_, materials_, physics_, functions_;
 };
 
 } // namespace shizuku

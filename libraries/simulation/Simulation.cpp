@@ -8,6 +8,7 @@
 #include "io/VtpReader.hpp"
 #include "io/VtpWriter.hpp"
 #include "simulation/Watchdog.hpp"
+#include "simulation/functions/RunFunction.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -121,6 +122,7 @@ Simulation::Simulation(const Case& c) : case_(c) {
     evolved_ = formulation_->evolvedFields();
     integrator_->declareFields(particles_, evolved_);
     if (!readCheckpointIfRestarting()) readInitialParticles();
+    functions_ = RunFunctions::fromCase(c, domain_, particles_); // after the fields exist: probes check names
 }
 
 Simulation::~Simulation() = default;
@@ -476,6 +478,7 @@ void Simulation::run() {
     double nextCheckpoint = control_.checkpointInterval > 0 ? time_ + control_.checkpointInterval
                                                             : std::numeric_limits<double>::infinity();
     restoreSchedule(nextWrite, nextCheckpoint);
+    if (functions_) functions_->start(*this, restart_.has_value());
     const double t0 = time_, wall0 = wallSeconds();
     double lastProgress = wall0;
     std::uint64_t stepsAtStart = steps_;
@@ -491,6 +494,7 @@ void Simulation::run() {
             writeOutput();
             wrote = true;
         }
+        if (functions_) functions_->execute(*this); // before the checkpoint: its rows are on disk with it
         checkpointIfDue(nextWrite, nextCheckpoint);
         double now = wallSeconds();
         if (now - lastProgress >= control_.progressSeconds || wrote) {

@@ -25,6 +25,7 @@
 namespace shizuku {
 
 class PvdSeries;
+class RunFunctions;
 
 struct RunControl {
     double endTime = 0;
@@ -130,6 +131,7 @@ private:
     StageTimers timers_;
     std::vector<EvolvedField> evolved_;
     std::unique_ptr<PvdSeries> series_;
+    std::unique_ptr<RunFunctions> functions_; // system/functions (probes); null when none listed
     double time_ = 0;
     std::uint64_t steps_ = 0;
     std::uint64_t pairCount_ = 0; // summed over rate evaluations

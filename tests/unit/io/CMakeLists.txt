@@ -1,3 +1,3 @@
 shizuku_test(test_io
-  SOURCES VtpRoundTripTest.cpp VtpReaderErrorsTest.cpp PvdSeriesTest.cpp CsvWriterTest.cpp
+  SOURCES VtpRoundTripTest.cpp VtpReaderErrorsTest.cpp PvdSeriesTest.cpp CsvWriterTest.cpp CsvSeriesTest.cpp
   LIBS Shizuku::io)
