@@ -494,7 +494,10 @@ void Simulation::run() {
             writeOutput();
             wrote = true;
         }
-        if (functions_) functions_->execute(*this); // before the checkpoint: its rows are on disk with it
+        if (functions_) { // before the checkpoint, so that its rows are on disk with it
+            ScopedStage t(timers_, "functions");
+            functions_->execute(*this);
+        }
         checkpointIfDue(nextWrite, nextCheckpoint);
         double now = wallSeconds();
         if (now - lastProgress >= control_.progressSeconds || wrote) {

@@ -121,11 +121,13 @@ Probes::Probes(const Params& p, const FunctionSetup& setup)
 }
 
 std::string Probes::describe() const {
-    return fmt::format("{}: probes at {} points ({}), {} depth gauges, {} {}, from the fluid{} -> {}", name_,
-                       locations_.size(), joinNames(fields_), gauges_.size(),
-                       byTime_ ? "every" : interval_ == 1 ? "every step" : "every",
-                       byTime_ ? fmt::format("{:g} of simulated time", interval_)
-                       : interval_ == 1 ? std::string() : fmt::format("{:g} steps", interval_),
+    std::string what;
+    if (!locations_.empty()) what = fmt::format("{} at {} points", joinNames(fields_), locations_.size());
+    if (!gauges_.empty()) what += fmt::format("{}water depth at {} gauges", what.empty() ? "" : ", ", gauges_.size());
+    const std::string when = byTime_         ? fmt::format("every {:g} of simulated time", interval_)
+                             : interval_ == 1 ? std::string("every step")
+                                              : fmt::format("every {:g} steps", interval_);
+    return fmt::format("{}: probes, {}, {}, from the fluid{} -> {}", name_, what, when,
                        includeWalls_ ? " and the walls" : "", root_.string());
 }
 
