@@ -9,7 +9,7 @@ for name in cubicSpline quinticSpline wendlandC2 wendlandC4 \
             idealGas isothermal polytropic linear tait stiffenedGas tillotson \
             standardSPH disph ydisph volume \
             artificialViscosity cooling densityDiffusion heating laminarViscosity uniformGravity walls \
-            leapfrog rk2 box boxWalls sphere riemann sedov gresho hydrostaticColumn; do
+            leapfrog rk2 box boxWalls sphere riemann sedov gresho hydrostaticColumn probes; do
   if ! grep -qE "^  $name( |$)" <<<"$listing"; then
     echo "not registered in $bin: $name"
     missing=1

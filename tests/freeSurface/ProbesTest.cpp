@@ -159,6 +159,30 @@ gauge: {type: probes, gauges: [[0.5, -0.2]], gaugeStep: 0.01, writeControl: runT
     EXPECT_NEAR(rows.back()[1], 1.0, 0.02);
 }
 
+// A case without system/functions builds no function: no stage in the timing table, no
+// postProcessing/ folder; with one listed, the stage appears.
+TEST(Probes, WithoutSystemFunctionsNothingIsBuilt) {
+    CaseCopy c(tutorial("freeSurface/stillTank"), "tank");
+    c.replace("system/initDict", "spacing: 0.05", "spacing: 0.1");
+    c.replace("system/initDict", "thickness: 0.2", "thickness: 0.4");
+    c.replace("system/controlDict", "endTime: 20", "endTime: 20\nmaxSteps: 5");
+    c.replace("system/controlDict", "writeControl: runTime", "writeControl: none");
+    c.initialise();
+    auto stages = [&] {
+        Case cs(c.dir());
+        Simulation sim(cs);
+        sim.run();
+        return sim.timers().stages();
+    };
+    const auto without = stages();
+    EXPECT_EQ(std::count(without.begin(), without.end(), "functions"), 0);
+    EXPECT_FALSE(fs::exists(c.dir() / "postProcessing"));
+    c.write("system/functions", "probes: {type: probes, fields: [Pressure], locations: [[0.5, 0.5]]}\n");
+    const auto with = stages();
+    EXPECT_EQ(std::count(with.begin(), with.end(), "functions"), 1);
+    EXPECT_TRUE(fs::exists(c.dir() / "postProcessing/probes/0/Pressure.csv"));
+}
+
 // Bad probe input: the message names system/functions, its line and the key, and what is valid.
 TEST(Probes, BadInputIsRefusedWithFileLineAndKey) {
     struct Bad { const char* functions; std::vector<std::string> expected; };
