@@ -13,7 +13,7 @@ rm -rf "$dir" && mkdir -p "$dir" && cp -r "$src/tutorials/freeSurface/damBreak3D
 (cd "$dir" && ./Allclean && PATH="$bin:$PATH" ./Allrun -quick) > "$3/damBreak3D.log" 2>&1 || {
   tail -30 "$3/damBreak3D.log"; fail "Allrun -quick failed"; }
 tail -12 "$3/damBreak3D.log"
-post=$dir/runs/quick/postProcessing
+post=$dir/quick/postProcessing
 P=$post/obstaclePressure/0/Pressure.csv D=$post/waterDepth/0/depth.csv
 [ -f "$P" ] && [ -f "$D" ] || fail "no probe files in $post"
 # Column 2: probe0 (z = 0.01) of the face; depth columns 2 (column, x = 0.5) and 4 (x = 0.2).

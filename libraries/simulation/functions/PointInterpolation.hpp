@@ -12,8 +12,9 @@
 // Exactness: the normalisation makes a constant exact everywhere. A linear field f = a + b·x is
 // reproduced with the error b·(x̄ - x), x̄ the kernel-weighted centre Σ V W x_j / Σ V W: zero where
 // the particles lie symmetrically about x (a lattice node or cell centre of a uniform lattice),
-// small inside a uniform lattice (tests/unit/simulation/PointInterpolationTest.cpp), and about a
-// third of a support where x is at the edge of the included particles (a free surface, a wall).
+// small inside a uniform lattice (tests/unit/simulation/PointInterpolationTest.cpp), and large
+// where x is at the edge of the included particles (a free surface, a wall left out): x̄ then lies
+// inside them, about 0.6 dx (0.2 of a support at η = 1.5) from a wall surface.
 #include "core/Particles.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourSearch.hpp"
