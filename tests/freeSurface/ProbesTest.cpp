@@ -111,42 +111,43 @@ TEST(Probes, SettledTankPressureIsTheWeightOfTheWaterAbove) {
 // rebuild the neighbour list there, the restart contract), with rows of a killed run (past the
 // checkpoint, a cut line) left in the files. The continued files equal the uninterrupted ones
 // byte for byte.
+// The still tank at dx = 0.1 (4-layer walls) for `maxSteps` steps, without VTK output, with
+// `functions` as system/functions.
+std::unique_ptr<CaseCopy> coarseTank(const std::string& name, const std::string& functions, int maxSteps) {
+    auto c = std::make_unique<CaseCopy>(tutorial("freeSurface/stillTank"), name);
+    c->replace("system/initDict", "spacing: 0.05", "spacing: 0.1");
+    c->replace("system/initDict", "thickness: 0.2", "thickness: 0.4");
+    c->replace("system/controlDict", "endTime: 20",
+               fmt::format("endTime: 20\nmaxSteps: {}\ncheckpointEverySteps: 60", maxSteps));
+    c->replace("system/controlDict", "writeControl: runTime", "writeControl: none");
+    c->write("system/functions", functions);
+    c->initialise();
+    return c;
+}
+
+void runCase(const CaseCopy& c) {
+    Case cs(c.dir());
+    Simulation sim(cs);
+    sim.run();
+}
+
 TEST(Probes, ARestartedRunAppendsWithoutDuplicatingRows) {
-    auto makeCase = [](const std::string& name) {
-        auto c = std::make_unique<CaseCopy>(tutorial("freeSurface/stillTank"), name);
-        c->replace("system/initDict", "spacing: 0.05", "spacing: 0.1");
-        c->replace("system/initDict", "thickness: 0.2", "thickness: 0.4");
-        c->replace("system/controlDict", "endTime: 20", "endTime: 20\nmaxSteps: 120\ncheckpointEverySteps: 60");
-        c->replace("system/controlDict", "writeControl: runTime", "writeControl: none");
-        c->write("system/functions", R"(probes: {type: probes, fields: [Pressure], locations: [[0.5, 0.3]], writeControl: timeStep, writeInterval: 3}
+    const std::string functions =
+        R"(probes: {type: probes, fields: [Pressure], locations: [[0.5, 0.3]], writeControl: timeStep, writeInterval: 3}
 gauge: {type: probes, gauges: [[0.5, -0.2]], gaugeStep: 0.01, writeControl: runTime, writeInterval: 0.0053}
-)");
-        c->initialise();
-        return c;
-    };
+)";
+    auto makeCase = [&](const std::string& name) { return coarseTank(name, functions, 120); };
     auto straight = makeCase("straight");
-    {
-        Case cs(straight->dir());
-        Simulation sim(cs);
-        sim.run();
-    }
+    runCase(*straight);
     auto continued = makeCase("continued");
-    {
-        continued->replace("system/controlDict", "maxSteps: 120", "maxSteps: 60");
-        Case cs(continued->dir());
-        Simulation sim(cs);
-        sim.run();
-    }
+    continued->replace("system/controlDict", "maxSteps: 120", "maxSteps: 60");
+    runCase(*continued);
     const fs::path probe = continued->dir() / "postProcessing/probes/0/Pressure.csv";
     const fs::path depth = continued->dir() / "postProcessing/gauge/0/depth.csv";
     std::ofstream(probe, std::ios::app) << "1.15,1234\n1.16,12";
     std::ofstream(depth, std::ios::app) << "1.15,0.5\n";
-    {
-        continued->replace("system/controlDict", "maxSteps: 60", "maxSteps: 120\nstartFrom: latestTime");
-        Case cs(continued->dir());
-        Simulation sim(cs);
-        sim.run();
-    }
+    continued->replace("system/controlDict", "maxSteps: 60", "maxSteps: 120\nstartFrom: latestTime");
+    runCase(*continued);
     for (const char* file : {"probes/0/Pressure.csv", "gauge/0/depth.csv"}) {
         const std::string a = straight->read(std::string("postProcessing/") + file);
         const std::string b = continued->read(std::string("postProcessing/") + file);
@@ -162,12 +163,9 @@ gauge: {type: probes, gauges: [[0.5, -0.2]], gaugeStep: 0.01, writeControl: runT
 // A case without system/functions builds no function: no stage in the timing table, no
 // postProcessing/ folder; with one listed, the stage appears.
 TEST(Probes, WithoutSystemFunctionsNothingIsBuilt) {
-    CaseCopy c(tutorial("freeSurface/stillTank"), "tank");
-    c.replace("system/initDict", "spacing: 0.05", "spacing: 0.1");
-    c.replace("system/initDict", "thickness: 0.2", "thickness: 0.4");
-    c.replace("system/controlDict", "endTime: 20", "endTime: 20\nmaxSteps: 5");
-    c.replace("system/controlDict", "writeControl: runTime", "writeControl: none");
-    c.initialise();
+    auto tank = coarseTank("tank", "", 5);
+    const CaseCopy& c = *tank;
+    fs::remove(c.dir() / "system/functions");
     auto stages = [&] {
         Case cs(c.dir());
         Simulation sim(cs);
@@ -181,6 +179,25 @@ TEST(Probes, WithoutSystemFunctionsNothingIsBuilt) {
     const auto with = stages();
     EXPECT_EQ(std::count(with.begin(), with.end(), "functions"), 1);
     EXPECT_TRUE(fs::exists(c.dir() / "postProcessing/probes/0/Pressure.csv"));
+}
+
+// A restart that samples one more field: the files it continues keep their rows, the new field's
+// file starts at the restart.
+TEST(Probes, ARestartWithAnotherFieldContinuesTheOldFilesAndStartsTheNewOne) {
+    auto c = coarseTank("tank", "probes: {type: probes, fields: [Pressure], locations: [[0.5, 0.3]]}\n", 30);
+    runCase(*c);
+    const fs::path folder = c->dir() / "postProcessing/probes/0";
+    const double checkpoint = readRows(folder / "Pressure.csv").back()[0];
+    c->write("system/functions", "probes: {type: probes, fields: [Pressure, Density], locations: [[0.5, 0.3]]}\n");
+    c->replace("system/controlDict", "maxSteps: 30", "maxSteps: 40\nstartFrom: latestTime");
+    runCase(*c);
+    const auto pressure = readRows(folder / "Pressure.csv"), density = readRows(folder / "Density.csv");
+    EXPECT_EQ(pressure.size(), 41u) << "steps 0 to 40, each once";
+    ASSERT_EQ(density.size(), 10u) << "steps 31 to 40";
+    EXPECT_GT(density.front()[0], checkpoint);
+    EXPECT_EQ(density.back()[0], pressure.back()[0]);
+    // Water 0.7 m deep: rho0 (1 + rho0 g d / (rho0 c0^2)) to first order, 1007 kg/m^3.
+    EXPECT_NEAR(density.back()[1], 1000 * (1 + 1000 * 9.81 * 0.7 / (1000 * 31.32 * 31.32)), 3);
 }
 
 // Bad probe input: the message names system/functions, its line and the key, and what is valid.

@@ -193,23 +193,28 @@ void Probes::start(const Simulation& sim, bool restarted) {
     }
     if (!gauges_.empty()) files.emplace_back("depth.csv", header("", 1));
     series_.clear();
-    bool continued = restarted;
+    std::optional<std::size_t> continued; // a file with rows of the run being continued
     for (auto& [file, h] : files) {
-        series_.push_back(restarted ? CsvSeries::resume(folder / file, h, now) : CsvSeries::create(folder / file, h));
-        continued = continued && series_.back().restarted() && series_.back().lastTime();
-    }
-    if (restarted && !continued) {
-        // Files missing or with other columns: every file starts anew at the restart time.
-        for (std::size_t k = 0; k < files.size(); ++k) series_[k] = CsvSeries::create(folder / files[k].first, files[k].second);
-        spdlog::warn("probes '{}': no rows of the run being continued in {} (missing, or other fields or points): "
-                     "the files start anew at t = {:g}",
-                     name_, folder.string(), now);
+        if (!restarted) {
+            series_.push_back(CsvSeries::create(folder / file, h));
+            continue;
+        }
+        // A file that is missing or has other columns (other points) starts anew (CsvSeries).
+        series_.push_back(CsvSeries::resume(folder / file, h, now));
+        if (series_.back().restarted() && series_.back().lastTime()) {
+            if (!continued) continued = series_.size() - 1;
+        } else {
+            spdlog::warn("probes '{}': {} has no rows of the run being continued (missing, or other points): it "
+                         "starts anew at t = {:g}",
+                         name_, series_.back().file().string(), now);
+        }
     }
     if (byTime_) {
         if (continued) {
             // The schedule of the run being continued: the same additions from its first sample.
-            nextDue_ = *series_.front().firstTime() + interval_;
-            while (nextDue_ <= *series_.front().lastTime()) nextDue_ += interval_;
+            const CsvSeries& rows = series_[*continued];
+            nextDue_ = *rows.firstTime() + interval_;
+            while (nextDue_ <= *rows.lastTime()) nextDue_ += interval_;
         } else {
             nextDue_ = now;
         }
