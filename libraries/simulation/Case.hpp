@@ -1,6 +1,7 @@
 #pragma once
 // A case directory (OpenFOAM layout, see ARCHITECTURE.md):
 //   system/controlDict  system/sphSchemes  system/initDict  constant/materials  constant/physics
+//   system/functions (optional)
 // Case reads the dictionaries; it knows nothing of what they select. It is also where every
 // path of the case is resolved: file() and outputDirectory() keep a run inside its directory
 // (io/CasePaths.hpp), whatever the dictionaries name and whatever links the directory holds.
@@ -23,6 +24,8 @@ public:
     const Dictionary& schemes() const { return schemes_; }
     const Dictionary& materials() const { return materials_; }
     const Dictionary& physics() const { return physics_; }
+    // system/functions: the run-time functions (probes; functions/RunFunction.hpp), empty if absent.
+    const Dictionary& functions() const { return functions_; }
     // system/initDict, read on demand (only sphInit needs it).
     Dictionary initDict() const;
     // A file of the case, e.g. file("0/particles.vtp"), confined to the case directory: a path
@@ -40,7 +43,7 @@ public:
 
 private:
     std::filesystem::path dir_;
-    Dictionary controlDict_, schemes_, materials_, physics_;
+    Dictionary controlDict_, schemes_, materials_, physics_, functions_;
 };
 
 } // namespace shizuku

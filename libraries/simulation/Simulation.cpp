@@ -10,6 +10,7 @@
 #include "simulation/EtaEstimate.hpp"
 #include "simulation/StopRequest.hpp"
 #include "simulation/Watchdog.hpp"
+#include "simulation/functions/RunFunction.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -129,6 +130,7 @@ Simulation::Simulation(const Case& c) : case_(c) {
     evolved_ = formulation_->evolvedFields();
     integrator_->declareFields(particles_, evolved_);
     if (!readCheckpointIfRestarting()) readInitialParticles();
+    functions_ = RunFunctions::fromCase(c, domain_, particles_); // after the fields exist: probes check names
 }
 
 Simulation::~Simulation() = default;
@@ -492,6 +494,7 @@ bool Simulation::run() {
     double nextCheckpoint = control_.checkpointInterval > 0 ? time_ + control_.checkpointInterval
                                                             : std::numeric_limits<double>::infinity();
     restoreSchedule(nextWrite, nextCheckpoint);
+    if (functions_) functions_->start(*this, restart_.has_value());
     const double wall0 = wallSeconds();
     double lastProgress = wall0;
     std::uint64_t stepsAtStart = steps_;
@@ -508,6 +511,10 @@ bool Simulation::run() {
         } else if (bySteps && steps_ % static_cast<std::uint64_t>(control_.writeInterval) == 0) {
             writeOutput();
             wrote = true;
+        }
+        if (functions_) { // before the checkpoint, so that its rows are on disk with it
+            ScopedStage t(timers_, "functions");
+            functions_->execute(*this);
         }
         checkpointIfDue(nextWrite, nextCheckpoint);
         double now = wallSeconds();

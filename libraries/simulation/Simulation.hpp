@@ -25,6 +25,7 @@
 namespace shizuku {
 
 class PvdSeries;
+class RunFunctions;
 
 struct RunControl {
     double endTime = 0;
@@ -136,6 +137,7 @@ private:
     StageTimers timers_;
     std::vector<EvolvedField> evolved_;
     std::unique_ptr<PvdSeries> series_;
+    std::unique_ptr<RunFunctions> functions_; // system/functions (probes); null when none listed
     double time_ = 0;
     double chosenDt_ = 0; // the last step's dt as the criteria chose it, before landing on an output
     std::uint64_t steps_ = 0;
