@@ -35,6 +35,11 @@ double EquationOfState::adiabaticIndex(double rho, double u) const {
     return rho * c * c / p;
 }
 
+double EquationOfState::pressureDensityDerivative(double rho, double u) const {
+    const double step = 1e-6 * rho;
+    return (pressure(rho + step, u) - pressure(rho - step, u)) / (2 * step);
+}
+
 namespace {
 // Within 1e-12 relative: "the same pressure" for a model whose P does not depend on u.
 bool samePressure(double a, double b) {

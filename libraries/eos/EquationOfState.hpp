@@ -22,6 +22,10 @@ public:
 
     // Γ = ρ c² / P; models where P can be 0 return +inf there (Y-DISPH cannot be used then).
     virtual double adiabaticIndex(double rho, double u) const;
+    // ∂P/∂ρ at fixed u (not the adiabatic c²): how the Y-DISPH reconciliation's Y = m p / ρ(p, u)
+    // responds to p, for its Newton step. Default: a central difference with step 1e-6 ρ, accurate
+    // to about 1e-12 relative for a smooth P, which is all a Newton Jacobian needs.
+    virtual double pressureDensityDerivative(double rho, double u) const;
 
     // The u ≥ uMin() with pressure(ρ, u) = p. Default: bracketed root finder on u (RootFinder.hpp),
     // started at uMin + |p - P(ρ, uMin)|/ρ; where P is not monotone, the root nearest that start.

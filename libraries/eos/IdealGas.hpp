@@ -10,6 +10,7 @@ public:
     double gamma() const { return gamma_; }
 
     double pressure(double rho, double u) const override { return (gamma_ - 1) * rho * u; }
+    double pressureDensityDerivative(double, double u) const override { return (gamma_ - 1) * u; }
     // u < 0 is outside the model: the NaN it gives is left for the caller's checks to catch.
     double soundSpeed(double rho, double u) const override;
     // γ exactly, also at u = 0 where ρc²/P would be 0/0.

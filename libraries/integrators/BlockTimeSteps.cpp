@@ -117,7 +117,7 @@ void BlockTimeSteps::setTop(double top) {
 void BlockTimeSteps::synchronised(Particles& p, const BlockStepHost& host) {
     const std::size_t n = p.size();
     double* L = p.scalar(limitField);
-    const TimestepCriteria criteria(p, *host.criteria);
+    const TimestepCriteria criteria(p, *host.criteria, *host.evolved);
     const double effect = host.effectLimit();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) L[i] = std::min(criteria(i), effect);
@@ -288,7 +288,7 @@ void BlockTimeSteps::reassign(Particles& p, const std::vector<EvolvedField>& all
     double* begin = p.scalar(beginField);
     double* end = p.scalar(endField);
     const double* active = p.scalar(field::timeStepActive);
-    const TimestepCriteria criteria(p, *host.criteria);
+    const TimestepCriteria criteria(p, *host.criteria, *host.evolved);
     const double effect = host.effectLimit();
     // The coarsest bin whose steps may start at this tick.
     const int coarsest = depth - std::countr_zero(static_cast<std::uint64_t>(now_));

@@ -59,6 +59,7 @@ struct BlockStepHost {
     const NeighbourList* pairs = nullptr;
     double supportRatio = 1;
     const TimeStepSettings* criteria = nullptr;
+    const std::vector<EvolvedField>* evolved = nullptr; // the formulation's (for the criteria)
 };
 
 // How well the limiter's condition holds right now, over the pairs within support.

@@ -22,6 +22,9 @@ ParamList TimeStepSettings::params() {
         ParamSpec::real("cfl", 0.3, "Courant factor: dt <= cfl h / v_sig").above(0).atMost(1),
         ParamSpec::real("accelerationFactor", 0.25, "dt <= factor sqrt(h / |a|)").above(0).atMost(1),
         ParamSpec::real("energyFactor", 0.3, "dt <= factor u / |du/dt| where u falls").above(0).atMost(1),
+        ParamSpec::real("volumeFactor", 0.3,
+                        "dt <= factor X / |dX/dt| where the formulation's evolved volume X (V, or Y = pV) falls")
+            .above(0).atMost(1),
         ParamSpec::real("maxDeltaT", 0, "upper bound on dt (0: none)").atLeast(0),
     };
 }
@@ -31,18 +34,24 @@ TimeStepSettings TimeStepSettings::fromParams(const Params& p) {
     s.cfl = p.real("cfl");
     s.acceleration = p.real("accelerationFactor");
     s.energy = p.real("energyFactor");
+    s.volume = p.real("volumeFactor");
     s.maxDeltaT = p.real("maxDeltaT");
     return s;
 }
 
-TimestepCriteria::TimestepCriteria(const Particles& p, const TimeStepSettings& s)
+TimestepCriteria::TimestepCriteria(const Particles& p, const TimeStepSettings& s,
+                                   const std::vector<EvolvedField>& evolved)
     : s_(s), dim_(p.dim()), h_(p.scalar(field::smoothingLength)), vs_(p.scalar(field::signalVelocity)),
       u_(p.scalar(field::internalEnergy)), du_(p.scalar(field::energyRate)),
       a_{p.component(field::acceleration, 0), p.component(field::acceleration, 1), p.component(field::acceleration, 2)},
-      cap_(s.maxDeltaT > 0 ? s.maxDeltaT : std::numeric_limits<double>::infinity()) {}
+      cap_(s.maxDeltaT > 0 ? s.maxDeltaT : std::numeric_limits<double>::infinity()) {
+    for (const auto& e : evolved) {
+        if (e.positive) positive_.emplace_back(p.scalar(e.value), p.scalar(e.rate));
+    }
+}
 
-double stableTimestep(const Particles& p, const TimeStepSettings& s) {
-    const TimestepCriteria criteria(p, s);
+double stableTimestep(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved) {
+    const TimestepCriteria criteria(p, s, evolved);
     double dt = s.maxDeltaT > 0 ? s.maxDeltaT : std::numeric_limits<double>::infinity();
     const std::size_t n = p.size();
 #pragma omp parallel for reduction(min : dt) schedule(static)

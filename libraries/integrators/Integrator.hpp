@@ -21,6 +21,7 @@ struct TimeStepSettings {
     double cfl = 0.3;            // Δt ≤ cfl · h_i / v_sig,i
     double acceleration = 0.25;  // Δt ≤ acceleration · sqrt(h_i / |a_i|)
     double energy = 0.3;         // Δt ≤ energy · u_i / |du_i/dt| when u decreases
+    double volume = 0.3;         // Δt ≤ volume · X_i / |dX_i/dt| when a positive evolved X (V, Y) decreases
     double maxDeltaT = 0;        // 0: no cap
     static ParamList params();
     static TimeStepSettings fromParams(const Params& p);
@@ -65,13 +66,17 @@ void linkIntegratorsLibrary();
 // (infinity where none binds).
 class TimestepCriteria {
 public:
-    TimestepCriteria(const Particles& p, const TimeStepSettings& s);
+    // `evolved`: the formulation's evolved fields; those marked positive are limited as well.
+    TimestepCriteria(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved);
     double operator()(std::size_t i) const {
         double a2 = 0;
         for (int k = 0; k < dim_; ++k) a2 += a_[k][i] * a_[k][i];
         double t = vs_[i] > 0 ? s_.cfl * h_[i] / vs_[i] : std::numeric_limits<double>::infinity();
         if (a2 > 0) t = std::min(t, s_.acceleration * std::sqrt(h_[i] / std::sqrt(a2)));
         if (du_[i] < 0 && u_[i] > 0) t = std::min(t, s_.energy * u_[i] / -du_[i]);
+        for (const auto& [x, dx] : positive_) {
+            if (dx[i] < 0 && x[i] > 0) t = std::min(t, s_.volume * x[i] / -dx[i]);
+        }
         return std::min(cap_, t);
     }
 
@@ -80,10 +85,11 @@ private:
     int dim_;
     const double *h_, *vs_, *u_, *du_;
     const double* a_[3];
+    std::vector<std::pair<const double*, const double*>> positive_; // value, rate
     double cap_;
 };
 
 // The step every particle allows, min over particles (CFL, acceleration and energy criteria).
-double stableTimestep(const Particles& p, const TimeStepSettings& s);
+double stableTimestep(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved);
 
 } // namespace shizuku

@@ -326,7 +326,7 @@ Totals Simulation::totals() const {
 }
 
 double Simulation::timestep() const {
-    double dt = stableTimestep(particles_, integrator_->timeStep());
+    double dt = stableTimestep(particles_, integrator_->timeStep(), evolved_);
     StepContext ctx{const_cast<Particles&>(particles_), pairs_, *kernel_, materials_, time_};
     for (const auto& e : effects_) dt = std::min(dt, e->maxTimestep(ctx));
     return dt;
@@ -348,6 +348,7 @@ BlockStepHost Simulation::blockHost() {
     host.pairs = &pairs_;
     host.supportRatio = kernel_->supportRatio(dim_);
     host.criteria = &integrator_->timeStep();
+    host.evolved = &evolved_;
     return host;
 }
 

@@ -125,8 +125,12 @@ INSTANTIATE_TEST_SUITE_P(Formulations, HardCoincident, ::testing::ValuesIn(allFo
 // ---- Tillotson granite impact, 2D -----------------------------------------------------------
 
 // Runs the impact; returns the message of a refusal, or "" after checking the run.
-std::string impact(const std::string& formulation) {
-    HardRun r = prepareHard("impact2D", formulation);
+std::string impact(const std::string& formulation, const std::string& integrator = "") {
+    HardRun r = prepareHard("impact2D", formulation, [&](CaseCopy& c) {
+        if (!integrator.empty()) {
+            c.replace("system/sphSchemes", "integrator: {type: leapfrog, cfl: 0.3}", "integrator: {" + integrator + "}");
+        }
+    });
     try {
         r.sim->run();
     } catch (const RunError& e) {
@@ -171,12 +175,17 @@ TEST(HardImpact, StandardSphStopsAtTheSlabCorner) {
 }
 // Volume SPH starts from V = m / rho0 everywhere (no surface deficit) and runs.
 TEST(HardImpact, Volume) { EXPECT_EQ(impact("type: volume"), ""); }
-// ydisph with a floor gets past t = 0 but the corner's Y = pV turns negative at 1.3 us.
-TEST(HardImpact, YdisphWithFloorStopsAtTheSlabCorner) {
-    std::string what = impact("type: ydisph, pressureFloor: 1e5");
-    ASSERT_FALSE(what.empty()) << "ydisph with a floor now runs the impact: update tests/hard/README.md";
-    EXPECT_NE(what.find("particle id 32 "), std::string::npos) << what;
-    std::printf("HARD impact2D ydisph+floor refused: %s\n", what.substr(0, 300).c_str());
+// ydisph with a floor runs the impact because the time step keeps Y's fall within a step to 0.3
+// of Y (volumeFactor): Γ = ρc²/p reaches 1e5 in the slab where p sits at the floor, so
+// d ln Y/dt = (1 - Γ) ∇·v is enormous there; and the Newton reconciliation keeps p on the EOS.
+TEST(HardImpact, YdisphWithFloorRuns) { EXPECT_EQ(impact("type: ydisph, pressureFloor: 1e5"), ""); }
+// Without that limit (volumeFactor at its largest, 1) a particle's Y is driven negative within a
+// step, which the reconciliation's kernel sum then reports.
+TEST(HardImpact, YdisphWithFloorStopsWithoutTheVolumeStepLimit) {
+    std::string what = impact("type: ydisph, pressureFloor: 1e5", "type: leapfrog, cfl: 0.3, volumeFactor: 1");
+    ASSERT_FALSE(what.empty()) << "ydisph runs the impact without the volume step limit: update tests/hard/README.md";
+    EXPECT_NE(what.find("is not positive"), std::string::npos) << what;
+    std::printf("HARD impact2D ydisph+floor, volumeFactor 1, refused: %s\n", what.substr(0, 300).c_str());
 }
 TEST(HardImpact, YdisphWithoutFloorStops) {
     std::string what = impact("type: ydisph");

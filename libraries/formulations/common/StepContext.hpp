@@ -31,6 +31,10 @@ struct StepContext {
 struct EvolvedField {
     std::string value; // e.g. "Volume"
     std::string rate;  // e.g. "VolumeRate"
+    // A quantity that must stay positive (a volume, Y = pV): the time step keeps the fall of
+    // value within one step to a fraction of it (TimeStepSettings::volume), so that a stiff
+    // material's Y or V cannot change sign within a step.
+    bool positive = false;
 };
 
 } // namespace shizuku

@@ -36,7 +36,7 @@ void VolumeSPH::declareFields(Particles& p) const {
     p.addScalar(field::volumeRate, false);
 }
 
-std::vector<EvolvedField> VolumeSPH::evolvedFields() const { return {{field::volume, field::volumeRate}}; }
+std::vector<EvolvedField> VolumeSPH::evolvedFields() const { return {{field::volume, field::volumeRate, true}}; }
 
 const double* VolumeSPH::smoothingWeights(Particles& p) {
     // Before initialise() there is no V yet: h from the masses (see PrescribedDensity.hpp).

@@ -8,6 +8,7 @@
 #include "formulations/common/ParticleError.hpp"
 #include "formulations/common/PrescribedDensity.hpp"
 #include "formulations/common/PressureForce.hpp"
+#include "formulations/ydisph/PressureCorrection.hpp"
 
 #include <fmt/format.h>
 
@@ -30,8 +31,9 @@ YDISPH::YDISPH(const YDISPHSettings& s) : settings_(s) {}
 
 std::string YDISPH::describe() const {
     std::string s = fmt::format("ydisph: Y = pV DISPH, p = sum Y W, Z = p^{:g} V, grad-h terms; EOS reconciliation "
-                                "after each step (tolerance {:g}, at most {} iterations)",
-                                settings_.alpha, settings_.tolerance, settings_.maxIterations);
+                                "after each step ({}, tolerance {:g}, at most {} iterations)",
+                                settings_.alpha, settings_.newton ? "Newton" : "the note's fixed point",
+                                settings_.tolerance, settings_.maxIterations);
     if (settings_.pressureFloor > 0) s += fmt::format(", pressure floor {:g}", settings_.pressureFloor);
     return s;
 }
@@ -47,7 +49,7 @@ void YDISPH::declareFields(Particles& p) const {
 }
 
 std::vector<EvolvedField> YDISPH::evolvedFields() const {
-    return {{field::pressureVolume, field::pressureVolumeRate}};
+    return {{field::pressureVolume, field::pressureVolumeRate, true}};
 }
 
 const double* YDISPH::smoothingWeights(Particles& p) {
@@ -203,9 +205,20 @@ void YDISPH::reconcileOnce(StepContext& ctx) {
     const double* u = p.scalar(field::internalEnergy);
     double* Y = p.scalar(field::pressureVolume);
     const auto& mat = p.materials();
-    // The Y for which EOS(ρ = m p / Y, u) = p, at the current p.
+    const std::size_t n = p.size();
+    resizeExact(pUsed_, n);
+    resizeExact(dYdp_, n);
+    // The Y for which EOS(ρ = m p / Y, u) = p, at the current p, and dY/dp = (Y/p)(1 - 1/Γ_u)
+    // there. Where ∂P/∂ρ|_u is not positive the EOS gives Newton nothing to use: D_i = 0, the
+    // fixed point's step for that particle.
     forEachParticleChecked(p, lastTime_, who, [&](std::size_t i) {
-        Y[i] = m[i] * pressure_[i] / ctx.materials.eos(mat[i]).densityFromPressure(pressure_[i], u[i]);
+        const EquationOfState& eos = ctx.materials.eos(mat[i]);
+        const double rho = eos.densityFromPressure(pressure_[i], u[i]);
+        Y[i] = m[i] * pressure_[i] / rho;
+        pUsed_[i] = pressure_[i];
+        const double dPdrho = eos.pressureDensityDerivative(rho, u[i]);
+        const double inverseGamma = dPdrho > 0 ? pressure_[i] / (rho * dPdrho) : 1.0;
+        dYdp_[i] = std::isfinite(inverseGamma) ? Y[i] / pressure_[i] * (1 - inverseGamma) : 0.0;
     });
     p.updateGhosts({field::pressureVolume});
     kernelSum(ctx, Y, invH_, sum_.data());
@@ -222,6 +235,9 @@ void YDISPH::afterUpdate(StepContext& ctx) {
     int it = 0;
     double residual = reconciliationResidual(ctx);
     while (residual >= settings_.tolerance && it < settings_.maxIterations) {
+        // The first update is the fixed point's from the time-integrated state; Newton needs
+        // the map Y(p) evaluated once to linearise it.
+        if (settings_.newton && it > 0) newtonStep(ctx);
         reconcileOnce(ctx);
         ++it;
         residual = reconciliationResidual(ctx);
@@ -248,13 +264,45 @@ void YDISPH::afterUpdate(StepContext& ctx) {
     maxResidual_ = std::max(maxResidual_, residual);
 }
 
+void YDISPH::newtonStep(StepContext& ctx) {
+    const std::size_t n = ctx.particles.size();
+    // H = G(p) - p: the fixed point's proposal minus the p it started from.
+    resizeExact(delta_, n);
+    std::vector<double> H(n);
+    for (std::size_t i = 0; i < n; ++i) H[i] = pressure_[i] - pUsed_[i];
+    // The linear solve to 1e-6: looser (0.1 of the nonlinear residual, Eisenstat & Walker's
+    // forcing) measured more Newton steps and more time in the impact and the column, tighter
+    // (1e-12) only more linear iterations.
+    const double linearTolerance = 1e-6;
+    const PressureCorrectionSolve solve = solvePressureCorrection(ctx, invH_, dYdp_, H, linearTolerance, delta_);
+    ++newtonSteps_;
+    linearIterations_ += solve.iterations;
+    worstLinearResidual_ = std::max(worstLinearResidual_, solve.residual);
+    // A step that would leave p non-positive or non-finite anywhere is not taken: the fixed
+    // point's p (already in pressure_) is used instead, and counted.
+    bool usable = std::isfinite(solve.residual);
+    for (std::size_t i = 0; i < n && usable; ++i) usable = pUsed_[i] + delta_[i] > 0;
+    if (!usable) {
+        ++fallbacks_;
+        return;
+    }
+    for (std::size_t i = 0; i < n; ++i) pressure_[i] = pressureOf(pUsed_[i] + delta_[i]);
+}
+
 std::string YDISPH::statistics() const {
     if (settings_.maxIterations == 0) return "Y reconciliation: off (maxIterations = 0)";
-    std::string s = fmt::format("Y reconciliation: mean {:.3g} iterations/step, max {}, final residual {:.3e}",
+    std::string s = fmt::format("Y reconciliation ({}): mean {:.3g} iterations/step, max {}, final residual {:.3e}",
+                                settings_.newton ? "Newton" : "fixed point",
                                 steps_ ? static_cast<double>(iterations_) / steps_ : 0.0, maxIterationsSeen_,
                                 lastResidual_);
     s += fmt::format(" (worst {:.3e}; {} of {} steps ended at the cap of {} above tolerance {:g})", maxResidual_,
                      cappedSteps_, steps_, settings_.maxIterations, settings_.tolerance);
+    if (newtonSteps_ > 0) {
+        s += fmt::format("; {} Newton steps, mean {:.3g} linear iterations each (worst relative residual {:.1e}), "
+                         "{} fell back to the fixed point",
+                         newtonSteps_, static_cast<double>(linearIterations_) / newtonSteps_, worstLinearResidual_,
+                         fallbacks_);
+    }
     return s;
 }
 
@@ -267,12 +315,17 @@ const bool registered = formulationRegistry().add(
           .above(0).below(1),
       ParamSpec::integer("maxIterations", 10, "cap on reconciliation iterations per step (0: no reconciliation)")
           .atLeast(0),
+      ParamSpec::word("reconciliation", "newton",
+                      "newton: Newton steps on p (converges for stiff EOS); fixedPoint: the note's iteration, which "
+                      "contracts by about 1 - 1/Gamma per iteration",
+                      {"newton", "fixedPoint"}),
       ParamSpec::real("pressureFloor", 0, "lower bound on p (0: none; then p <= 0 stops the run)").atLeast(0)},
      [](const Params& p) {
          YDISPHSettings s;
          s.alpha = p.real("alpha");
          s.tolerance = p.real("tolerance");
          s.maxIterations = static_cast<int>(p.integer("maxIterations"));
+         s.newton = p.word("reconciliation") == "newton";
          s.pressureFloor = p.real("pressureFloor");
          return std::make_unique<YDISPH>(s);
      }});

@@ -12,6 +12,7 @@ struct YDISPHSettings {
     double alpha = 1;          // Z = p^α V: 1 the note's form, -> 0 volume SPH
     double tolerance = 1e-10;  // reconciliation stops at max |P_EOS - p| / p below this
     int maxIterations = 10;    // reconciliation cap per step (0: no reconciliation)
+    bool newton = true;        // Newton steps on the pressure (PressureCorrection.hpp); false: the note's fixed point
     double pressureFloor = 0;  // p = max(Σ Y W, floor); 0: none
 };
 
@@ -27,7 +28,7 @@ public:
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;
     std::size_t scratchBytes() const override {
-        return heldBytes(gamma_, divScale_, divSum_, sum_, rho_, pressure_, invH_);
+        return heldBytes(gamma_, divScale_, divSum_, sum_, rho_, pressure_, invH_, pUsed_, dYdp_, delta_);
     }
     std::vector<EvolvedField> evolvedFields() const override;
     void afterUpdate(StepContext& ctx) override;
@@ -42,12 +43,21 @@ public:
     // The last reconciliation: Y updates made and the residual max |P_EOS - p| / p left.
     int lastIterations() const { return lastIterations_; }
     double lastResidual() const { return lastResidual_; }
+    // Over the run: the most iterations a step took, the steps that ended at the cap above the
+    // tolerance, the steps reconciled and the largest residual any step ended with.
+    int maxIterationsSeen() const { return maxIterationsSeen_; }
+    long cappedSteps() const { return cappedSteps_; }
+    long reconciledSteps() const { return steps_; }
+    double worstResidual() const { return maxResidual_; }
 
 private:
     // p_i, ρ_i of the real particles from sum_ and Y; returns max |P_EOS(ρ_i, u_i) - p_i| / p_i.
     double reconciliationResidual(StepContext& ctx);
-    // Y_i <- m_i p_i / ρ_EOS(p_i, u_i), then p_i = Σ Y_j W_ij again (into sum_).
+    // Y_i <- m_i p_i / ρ_EOS(p_i, u_i), then p_i = Σ Y_j W_ij again (into sum_); keeps the p used
+    // (pUsed_) and dY/dp there (dYdp_) for the Newton step.
     void reconcileOnce(StepContext& ctx);
+    // Newton: pressure_ <- pUsed_ + δ with (I - K D) δ = pressure_ - pUsed_ (PressureCorrection.hpp).
+    void newtonStep(StepContext& ctx);
     double pressureOf(double s) const { return std::max(s, settings_.pressureFloor); }
 
     YDISPHSettings settings_;
@@ -57,11 +67,14 @@ private:
     std::vector<double> divScale_; // (∇·v)_i = -S_i * divScale_i
     std::vector<double> divSum_;   // S_i
     std::vector<double> sum_, rho_, pressure_; // reconciliation scratch
+    std::vector<double> pUsed_, dYdp_, delta_;   // Newton scratch
     std::vector<double> invH_;
     // Reconciliation statistics.
     long steps_ = 0, iterations_ = 0, cappedSteps_ = 0;
     int maxIterationsSeen_ = 0, lastIterations_ = 0;
     double lastResidual_ = 0, maxResidual_ = 0;
+    long newtonSteps_ = 0, linearIterations_ = 0, fallbacks_ = 0;
+    double worstLinearResidual_ = 0;
 };
 
 } // namespace shizuku

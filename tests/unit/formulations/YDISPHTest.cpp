@@ -1,6 +1,6 @@
 // Y-DISPH specifics: Y follows the energy equation (for the ideal gas dY/dt = (γ-1) dU/dt), the
-// EOS reconciliation converges (at once for the ideal gas, within the cap for a stiff Tait
-// liquid), and zero or negative pressures stop the run with a named particle unless floored.
+// EOS reconciliation converges (at once for the ideal gas; for a stiff Tait liquid slowly with the
+// note's fixed point and to ten digits in a few Newton steps), and zero or negative pressures stop the run with a named particle unless floored.
 #include "FormulationFixture.hpp"
 
 #include "core/Error.hpp"
@@ -50,7 +50,7 @@ TEST(YDISPH, ReconciliationOfTheIdealGasTakesOneIteration) {
             EXPECT_NEAR(Y, 0.4 * p.scalar(field::mass)[i] * p.scalar(field::internalEnergy)[i], 1e-14 * Y);
         }
     }
-    EXPECT_NE(ydisph(c).statistics().find("Y reconciliation: mean 1 iterations/step, max 1"), std::string::npos)
+    EXPECT_NE(ydisph(c).statistics().find("Y reconciliation (Newton): mean 1 iterations/step, max 1"), std::string::npos)
         << ydisph(c).statistics();
 }
 
@@ -65,7 +65,8 @@ ParticleSet stiffLiquidSet() {
 
 TEST(YDISPH, ReconciliationOfAStiffLiquidContractsAtOneMinusOneOverGamma) {
     auto firstStepResidual = [](int iterations) {
-        TinyCase c(stiffLiquidSet(), {.formulation = fmt::format("{{type: ydisph, maxIterations: {}}}", iterations),
+        TinyCase c(stiffLiquidSet(), {.formulation = fmt::format("{{type: ydisph, reconciliation: fixedPoint, "
+                                                                 "maxIterations: {}}}", iterations),
                                       .materials = stiffLiquid});
         c.sim().initialise();
         c.sim().step(1.0);
@@ -84,7 +85,8 @@ TEST(YDISPH, ReconciliationOfAStiffLiquidConvergesWithinTheCapOnceSettled) {
     // At tolerance 1e-2 (what ten iterations of this slow fixed point can reach) each step
     // converges before the cap once the initial inconsistency is gone; without the
     // reconciliation this case drifts below rho0 by t = 0.05 (see README).
-    TinyCase c(stiffLiquidSet(), {.formulation = "{type: ydisph, tolerance: 1e-2}", .materials = stiffLiquid});
+    TinyCase c(stiffLiquidSet(), {.formulation = "{type: ydisph, reconciliation: fixedPoint, tolerance: 1e-2}",
+                                  .materials = stiffLiquid});
     c.sim().initialise();
     for (int step = 0; step < 40; ++step) {
         c.sim().step(10.0);
@@ -97,6 +99,22 @@ TEST(YDISPH, ReconciliationOfAStiffLiquidConvergesWithinTheCapOnceSettled) {
     std::printf("[ measured ] %s\n", ydisph(c).statistics().c_str());
     const Particles& p = c.particles();
     for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(p.scalar(field::density)[i], 1.032, 0.005);
+}
+
+// The same stiff liquid with Newton steps on p (the default): the start's inconsistency (the
+// fixed point leaves 8.5e-2 after 10 iterations) is gone to 1e-10 within the first step's
+// iterations, and every step after it converges in a few.
+TEST(YDISPH, NewtonReconciliationOfAStiffLiquidReachesTenDigitsInAFewIterations) {
+    TinyCase c(stiffLiquidSet(), {.formulation = "{type: ydisph, tolerance: 1e-10, maxIterations: 8}",
+                                  .materials = stiffLiquid});
+    c.sim().initialise();
+    for (int step = 0; step < 20; ++step) {
+        c.sim().step(10.0);
+        EXPECT_LT(ydisph(c).lastResidual(), 1e-10) << "step " << step;
+        if (step > 0) EXPECT_LE(ydisph(c).lastIterations(), 6) << "step " << step;
+    }
+    std::printf("[ measured ] %s\n", ydisph(c).statistics().c_str());
+    EXPECT_EQ(ydisph(c).cappedSteps(), 0);
 }
 
 TEST(YDISPH, ZeroPressureOfTheLinearEosIsARunErrorNotANaN) {
