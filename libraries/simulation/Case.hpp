@@ -1,5 +1,5 @@
 #pragma once
-// A case directory (OpenFOAM layout, see ARCHITECTURE.md):
+// A case directory (OpenFOAM layout, see doc/architecture.md):
 //   system/controlDict  system/sphSchemes  system/initDict  constant/materials  constant/physics
 //   system/functions (optional)
 // Case reads the dictionaries; it knows nothing of what they select. It is also where every

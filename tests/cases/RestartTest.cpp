@@ -1,4 +1,4 @@
-// Checkpoints and restart (ARCHITECTURE.md, "Output and restart"; libraries/simulation/README.md):
+// Checkpoints and restart (doc/architecture.md, "Output and restart"; libraries/simulation/README.md):
 // a run of 2N steps equals N steps + restart + N steps bit for bit; damaged checkpoints are
 // refused with the file and the reason; the state does not depend on the number of threads; a
 // run killed at any moment leaves a readable series and a usable checkpoint.
