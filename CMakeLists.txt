@@ -9,7 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 option(SHIZUKU_NATIVE "Optimise for the build machine (-march=native)" ON)
-option(SHIZUKU_TESTS "Build the test suite" ON)
+# OFF builds what a user runs (libraries, applications); etc/runTutorial.sh starts a build folder so,
+# and etc/runTests.sh turns it ON in the same folder, which then builds only the tests.
+option(SHIZUKU_TESTS "Build the test suite and the benchmarks" ON)
 if(SHIZUKU_NATIVE)
   add_compile_options($<$<CONFIG:Release>:-march=native>)
 endif()
@@ -38,7 +40,11 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 include(cmake/ShizukuLibrary.cmake)
 
 add_subdirectory(libraries)
+include(cmake/ShizukuVersion.cmake)
 add_subdirectory(applications)
+foreach(app sphSolve sphInit sphSample sphStudy)
+  target_link_libraries(${app} PRIVATE shizukuVersion)
+endforeach()
 if(SHIZUKU_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -50,4 +56,24 @@ file(GLOB plot_scripts ${PROJECT_SOURCE_DIR}/etc/plot/*.py)
 install(PROGRAMS ${plot_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/shizuku/plot)
 file(COPY ${plot_scripts} DESTINATION ${CMAKE_BINARY_DIR}/share/shizuku/plot)
 
+# The Python reader (python/shizuku) and the ParaView renderer (shizukuRender), installed and
+# mirrored the same way: the plot scripts find the reader at ../python from their folder.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/shizuku DESTINATION ${CMAKE_INSTALL_DATADIR}/shizuku/python
+        PATTERN __pycache__ EXCLUDE)
+install(FILES ${PROJECT_SOURCE_DIR}/python/pyproject.toml ${PROJECT_SOURCE_DIR}/python/README.md
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/shizuku/python)
+file(COPY ${PROJECT_SOURCE_DIR}/python/shizuku DESTINATION ${CMAKE_BINARY_DIR}/share/shizuku/python
+     PATTERN __pycache__ EXCLUDE)
+install(FILES ${PROJECT_SOURCE_DIR}/etc/paraview/render.py DESTINATION ${CMAKE_INSTALL_DATADIR}/shizuku/paraview)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/etc/paraview/shizukuRender DESTINATION ${CMAKE_INSTALL_BINDIR})
+file(COPY ${PROJECT_SOURCE_DIR}/etc/paraview/render.py DESTINATION ${CMAKE_BINARY_DIR}/share/shizuku/paraview)
+file(COPY ${PROJECT_SOURCE_DIR}/etc/paraview/shizukuRender DESTINATION ${CMAKE_BINARY_DIR}/bin)
+
+# The tutorials, without what their runs leave behind, for users of an installed Shizuku.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shizuku/tutorials
+        USE_SOURCE_PERMISSIONS
+        REGEX "/(VTK|0|postProcessing|checkpoint|runs|build|__pycache__)$" EXCLUDE
+        REGEX "/log\\.[^/]*$" EXCLUDE)
+
 include(cmake/ShizukuPackage.cmake)
+include(cmake/ShizukuDebian.cmake)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Sets Shizuku up (packages including ParaView's pvpython, build, install) and runs the whole
-# test suite with CTest. Extra arguments go to ctest (e.g. -L unit, -R Sod).
+# Sets Shizuku up with the tests (packages including ParaView, build of everything in the same
+# build folder as etc/runTutorial.sh, install) and runs the whole test suite with CTest. Extra
+# arguments go to ctest (e.g. -L unit, -R Sod).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-bash "$root/etc/setup.sh" --paraview
+bash "$root/etc/setup.sh" --tests
 # One OpenMP thread per test and two tests at a time: the suite is sized for a 2-core machine.
 # Tests that compare thread counts set their threads themselves.
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}

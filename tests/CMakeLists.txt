@@ -20,6 +20,8 @@ foreach(dir ${test_dirs})
 endforeach()
 
 add_subdirectory(paraview)
+add_subdirectory(python)
+add_subdirectory(package)
 add_subdirectory(benchmarks)
 add_subdirectory(freeSurface)
 add_subdirectory(plugins)

@@ -3,6 +3,7 @@
 // CLI11, and turn errors into one clear message and an exit code
 // (2: bad input, 3: the run went unstable, 1: anything else).
 #include "OpenFoamStyleArgs.hpp"
+#include "Version.hpp"
 #include "core/Error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -16,6 +17,7 @@ namespace shizuku {
 // Parses argv (after "-name" -> "--name" for `longNames`); returns an exit code if the
 // application should stop now (help printed or a usage error).
 inline std::optional<int> parseArguments(CLI::App& app, std::vector<std::string> args) {
+    app.set_version_flag("--version", versionString());
     std::reverse(args.begin(), args.end()); // CLI11 consumes a reversed vector
     try {
         app.parse(args);

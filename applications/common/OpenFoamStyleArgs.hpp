@@ -11,7 +11,9 @@ inline std::vector<std::string> openFoamStyleArgs(int argc, char** argv, const s
     std::vector<std::string> out;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
-        if (a.size() > 2 && a[0] == '-' && a[1] != '-' && longNames.count(a.substr(1))) a = "-" + a;
+        if (a.size() > 2 && a[0] == '-' && a[1] != '-' && (longNames.count(a.substr(1)) || a == "-version")) {
+            a = "-" + a; // -version: every application's, declared in parseArguments
+        }
         out.push_back(a);
     }
     return out;

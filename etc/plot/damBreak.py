@@ -12,15 +12,15 @@ lag in the experiment's start (the gate is pulled away in a finite time), it als
 shift of the time origin, 0 <= dT <= 0.5, that minimises the mean error, and the errors with it.
 """
 import argparse
-import csv
 import glob
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from vtpParticles import readPvd, readVtp  # noqa: E402
+# The reader python/shizuku: share/shizuku/python when installed, <repo>/python from etc/plot.
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), d) for d in ("../python", "../../python")]
+from shizuku import readCsv, readPvd, readVtp  # noqa: E402
 
 
 def front(case, a, g):
@@ -52,8 +52,8 @@ def main():
     ap.add_argument("--snapshots", default="", help="also plot the particles of the last case at T = 1, 2, 3, 4")
     ap.add_argument("--no-shifted", action="store_true", help="do not draw the time-shifted curves (many cases)")
     args = ap.parse_args()
-    with open(args.reference) as f:
-        ref = np.array([[float(r["T"]), float(r["Z"])] for r in csv.DictReader(row for row in f if not row.startswith("#"))])
+    reference = readCsv(args.reference)
+    ref = np.column_stack([reference["T"], reference["Z"]])
 
     import matplotlib
 

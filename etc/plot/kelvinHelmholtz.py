@@ -20,8 +20,9 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from vtpParticles import readPvd, readVtp  # noqa: E402
+# The reader python/shizuku: share/shizuku/python when installed, <repo>/python from etc/plot.
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), d) for d in ("../python", "../../python")]
+from shizuku import readPvd, readVtp  # noqa: E402
 
 
 def modeAmplitude(a):

@@ -15,10 +15,12 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace shizuku {
@@ -66,7 +68,27 @@ std::vector<std::string> fieldsToWrite(const std::filesystem::path& file, const 
     return names;
 }
 
-vtkSmartPointer<vtkPolyData> toPolyData(const Particles& p, double time, const std::vector<std::string>& names) {
+vtkSmartPointer<vtkStringArray> stringArray(const char* name, const std::vector<std::string>& values) {
+    auto a = make<vtkStringArray>();
+    a->SetName(name);
+    for (const auto& v : values) a->InsertNextValue(v);
+    return a;
+}
+
+// "MaterialNames" and "FieldUnits": what ParaView's spreadsheet and the Python reader show beside
+// the numbers.
+void addLabels(vtkFieldData* fd, vtkPointData* pd, int dim, const std::vector<std::string>& materialNames) {
+    if (!materialNames.empty()) fd->AddArray(stringArray("MaterialNames", materialNames));
+    std::vector<std::string> units;
+    for (int i = 0; i < pd->GetNumberOfArrays(); ++i) {
+        const std::string name = pd->GetArrayName(i);
+        if (auto unit = fieldUnit(name, dim)) units.push_back(name + " [" + *unit + "]");
+    }
+    fd->AddArray(stringArray("FieldUnits", units));
+}
+
+vtkSmartPointer<vtkPolyData> toPolyData(const Particles& p, double time, const std::vector<std::string>& names,
+                                        const std::vector<std::string>& materialNames) {
     const std::size_t n = p.size();
     const vtkIdType nv = static_cast<vtkIdType>(n);
     const int dim = p.dim();
@@ -112,15 +134,53 @@ vtkSmartPointer<vtkPolyData> toPolyData(const Particles& p, double time, const s
     timeValue->SetNumberOfValues(1);
     timeValue->SetValue(0, time);
     poly->GetFieldData()->AddArray(timeValue);
+    addLabels(poly->GetFieldData(), pd, dim, materialNames);
     return poly;
 }
 
 } // namespace
 
+std::optional<std::string> fieldUnit(const std::string& name, int dim) {
+    // Per unit depth (2D) or area (1D): the D-dimensional measure times the missing metres.
+    static const char* const volume[] = {"m", "m^2", "m^3"};
+    static const char* const mass[] = {"kg/m^2", "kg/m", "kg"};
+    static const char* const energy[] = {"J/m^2", "J/m", "J"};
+    const int d = std::clamp(dim, 1, 3) - 1;
+    const std::map<std::string, std::string> units = {
+        {field::velocity, "m/s"},
+        {field::acceleration, "m/s^2"},
+        {field::mass, mass[d]},
+        {field::density, "kg/m^3"},
+        {field::pressure, "Pa"},
+        {field::internalEnergy, "J/kg"},
+        {field::energyRate, "W/kg"},
+        {field::smoothingLength, "m"},
+        {field::soundSpeed, "m/s"},
+        {field::signalVelocity, "m/s"},
+        {field::gradHFactor, ""},
+        {field::volume, volume[d]},
+        {field::volumeRate, std::string(volume[d]) + "/s"},
+        {field::pressureVolume, energy[d]},
+        {field::pressureVolumeRate, std::string(energy[d]) + "/s"},
+        {field::energyDensity, "J/m^3"},
+        {field::velocityDivergence, "1/s"},
+        {field::velocityCurl, "1/s"},
+        {field::balsara, ""},
+        {field::viscosityAlpha, ""},
+        {field::timeBin, ""},
+        {field::timeStepActive, ""},
+        {"Id", ""},
+        {"Material", ""},
+    };
+    auto it = units.find(name);
+    if (it == units.end()) return std::nullopt;
+    return it->second;
+}
+
 void writeVtp(const std::filesystem::path& file, const Particles& p, double time,
-              const std::vector<std::string>& extraFields) {
+              const std::vector<std::string>& extraFields, const std::vector<std::string>& materialNames) {
     const auto names = fieldsToWrite(file, p, extraFields);
-    auto poly = toPolyData(p, time, names);
+    auto poly = toPolyData(p, time, names, materialNames);
 
     const std::filesystem::path tmp = io::temporaryPath(file);
     int ok = 0;

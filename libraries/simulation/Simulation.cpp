@@ -408,7 +408,7 @@ void Simulation::writeOutput() {
     openSeries();
     fs::path dir = case_.dir() / "VTK";
     std::string name = fmt::format("{}_{}.vtp", case_.name(), outputIndex_++);
-    writeVtp(dir / name, particles_, time_);
+    writeVtp(dir / name, particles_, time_, {}, materials_.names());
     series_->add(time_, name);
 }
 

@@ -41,3 +41,18 @@ else()
     COMMAND sh -c "echo 'SKIPPED: pvpython not found (run etc/install-pvpython.sh)'; exit 77")
   set_tests_properties(paraview_sod_tutorial PROPERTIES LABELS "paraview" SKIP_RETURN_CODE 77)
 endif()
+
+# shizukuRender as the tutorials call it, headless (xvfb-run), on the Sod tutorial's output and
+# on a short still-tank run with walls; the pictures must not be blank (check_render.sh).
+if(SHIZUKU_PVPYTHON)
+  add_test(NAME paraview_render_not_blank
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_render.sh ${CMAKE_BINARY_DIR}/bin/shizukuRender
+            ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/sod
+            ${CMAKE_CURRENT_BINARY_DIR}/render)
+  set_tests_properties(paraview_render_not_blank PROPERTIES LABELS "paraview" TIMEOUT 300
+    FIXTURES_REQUIRED sodOutput PASS_REGULAR_EXPRESSION "render ok")
+else()
+  add_test(NAME paraview_render_not_blank
+    COMMAND sh -c "echo 'SKIPPED: pvpython not found (run etc/install-pvpython.sh)'; exit 77")
+  set_tests_properties(paraview_render_not_blank PROPERTIES LABELS "paraview" SKIP_RETURN_CODE 77)
+endif()

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
         Particles p = generateParticles(c.initDict(), dim, materials, &summary);
         std::filesystem::create_directories(c.file("0"));
         std::filesystem::path out = c.file("0/particles.vtp");
-        writeVtp(out, p, 0.0);
+        writeVtp(out, p, 0.0, {}, materials.names());
         for (const auto& s : summary) {
             fmt::print("region {:<12} {:>9} particles  spacing {:.6g}  mass {:.6g}..{:.6g}\n", s.name, s.particles,
                        s.spacing, s.massMin, s.massMax);

@@ -4,7 +4,7 @@ the wall time from log.sphSolve, sub-steps and particle-updates from its Work li
 shock radius from the final VTK output (density peak: shell means of a quarter spacing, a
 parabola through the highest shell and its neighbours), against R = xi0 (E t^2 / rho0)^(1/4).
 
-    study.py <plot dir with vtpParticles.py> <runs dir> <variant> ...
+    study.py <installed plot dir (share/shizuku/plot)> <runs dir> <variant> ...
 """
 import glob
 import math
@@ -14,8 +14,9 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, sys.argv[1])
-from vtpParticles import readPvd, readVtp  # noqa: E402
+# The reader python/shizuku is installed beside the plot folder (share/shizuku/python).
+sys.path[:0] = [os.path.join(sys.argv[1], d) for d in ("../python", "../../python")]
+from shizuku import readPvd, readVtp  # noqa: E402
 
 XI0, E0, RHO0, SPACING = 1.15379, 1.0, 1.0, 1.0 / 128
 
