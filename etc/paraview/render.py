@@ -151,6 +151,8 @@ def main():
         wall_display.ShaderPreset = "Plain circle"
         simple.ColorBy(wall_display, None)
         wall_display.AmbientColor = wall_display.DiffuseColor = [0.55, 0.55, 0.55]
+        if view_name == "3d":  # walls around the fluid would hide it: see through them
+            wall_display.Opacity = 0.15
 
     display = simple.Show(fluid, view)
     display.SetRepresentationType("Point Gaussian")
@@ -200,6 +202,7 @@ def main():
     camera.SetViewUp(0, 1, 0) if view_name == "xy" else camera.SetViewUp(0, 0, 1)
     if view_name == "3d":
         simple.ResetCamera(view)
+        camera.Zoom(0.85)  # the discs reach beyond the points' bounds
     else:
         view.CameraParallelProjection = 1
         # Half the view's height in world units: the data's height or width, whichever fills the

@@ -2,7 +2,7 @@
 // One VTK XML PolyData file (.vtp) per output time: the real particles as vertex cells, every
 // field marked for output as a point array, plus Id, Material and the physical time (field array
 // "TimeValue"). Binary, zlib-compressed appended data: lossless, so a .vtp restarts a run exactly.
-// Field data also names what the numbers are (libraries/io/README.md, "Field data"):
+// Field data also names what the numbers are (README.md, "A case directory"):
 // "MaterialNames" (entry i names Material i) and "FieldUnits" ("Density [kg/m^3]", one entry per
 // point array whose unit is known).
 #include "core/Particles.hpp"
