@@ -41,5 +41,5 @@ step "Configure" "$SHIZUKU_LOG_DIR/configure.log" \
   "${launcher[@]}" "${tests[@]}"
 what="libraries and applications"
 grep -q "^SHIZUKU_TESTS:BOOL=ON" "$build/CMakeCache.txt" && what="libraries, applications, tests and benchmarks"
-step "Build ($what, $(nproc) cores)" "$SHIZUKU_LOG_DIR/build.log" cmake --build "$build" -j"$(nproc)"
+step "Build ($what, $(getconf _NPROCESSORS_ONLN) cores)" "$SHIZUKU_LOG_DIR/build.log" cmake --build "$build" -j"$(getconf _NPROCESSORS_ONLN)"
 step "Install into install/" "$SHIZUKU_LOG_DIR/install.log" cmake --install "$build"
