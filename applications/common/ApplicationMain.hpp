@@ -2,6 +2,7 @@
 // What every Shizuku application does around its own work: parse OpenFOAM-style options with
 // CLI11, and turn errors into one clear message and an exit code (exitCode below).
 #include "OpenFoamStyleArgs.hpp"
+#include "Version.hpp"
 #include "core/Error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,7 @@ inline constexpr int stopped = 4;
 // Parses argv (after "-name" -> "--name" for `longNames`); returns an exit code if the
 // application should stop now (help printed or a usage error).
 inline std::optional<int> parseArguments(CLI::App& app, std::vector<std::string> args) {
+    app.set_version_flag("--version", versionString());
     std::reverse(args.begin(), args.end()); // CLI11 consumes a reversed vector
     try {
         app.parse(args);

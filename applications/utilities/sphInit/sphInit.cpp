@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
         std::vector<RegionSummary> summary;
         Particles p = generateParticles(c.initDict(), dim, materials, &summary);
         std::filesystem::path out = c.outputDirectory("0") / "particles.vtp";
-        writeVtp(out, p, 0.0);
+        writeVtp(out, p, 0.0, {}, materials.names());
         for (const auto& s : summary) {
             fmt::print("region {:<12} {:>9} particles  spacing {:.6g}  mass {:.6g}..{:.6g}\n", s.name, s.particles,
                        s.spacing, s.massMin, s.massMax);
