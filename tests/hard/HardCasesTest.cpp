@@ -3,6 +3,7 @@
 // cannot do a case, the clear refusal it gives. tests/hard/README.md tabulates the figures these
 // tests print ("HARD <case> <formulation> <what> = <value>").
 #include "HardCase.hpp"
+#include "SedovHard.hpp"
 
 #include "exact/ErrorNorms.hpp"
 #include "exact/ExactSolution.hpp"
@@ -38,51 +39,34 @@ class Hard : public ::testing::TestWithParam<std::string> {};
 std::string formulationName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 // ---------------------------------------------------------------------------------------------
-// Sedov-Taylor blast, 2D and 3D, γ = 5/3, E = 1, ρ0 = 1, background u = 1e-6.
+// Sedov-Taylor blast, 2D and 3D, γ = 5/3, E = 1, ρ0 = 1, background u = 1e-6 (SedovMeasures.hpp,
+// the shared runner and bounds: SedovHard.hpp).
 
-struct SedovCase {
-    const char* name;
-    int dim;
-    double xi0, spacing, endTime;
-    std::map<std::string, double> radiusBound; // |R_peak / R_exact - 1| per formulation
-};
-
-void sedov(const SedovCase& s, const std::string& formulation, const Outcome& expected) {
-    HardRun r = prepareHard(s.name, "type: " + formulation);
-    if (!runOrRefuse(r, s.name, formulation, expected)) return;
-    const Particles& p = r.sim->particles();
-    ASSERT_TRUE(allFinite(p));
-    double E = r.sim->initialTotals().energy();
-    double exact = s.xi0 * std::pow(E * s.endTime * s.endTime / 1.0, 1.0 / (s.dim + 2));
-    double peak = densityPeakRadius(p, 0.25 * s.spacing, 0.48);
-    double rel = peak / exact - 1;
-    report(s.name, formulation, "shockRadiusError", rel);
-    report(s.name, formulation, "energyError", energyError(*r.sim));
-    report(s.name, formulation, "peakDensity", maxOf(p, field::density));
-    report(s.name, formulation, "steps", static_cast<double>(r.sim->steps()));
-    EXPECT_LT(std::abs(rel), s.radiusBound.at(formulation)) << "density peak at r = " << peak << ", exact " << exact;
-    EXPECT_LT(std::abs(energyError(*r.sim)), 1e-3);
-    EXPECT_GE(minOf(p, field::internalEnergy), 0.0);
-}
-
-const std::map<std::string, Outcome> sedovOutcome = {
-    {"standardSPH", runs}, {"disph", runs}, {"ydisph", runs}, {"volume", runs}};
-
-// The bound is 5 %. Measured at 48^2 (README table): standardSPH -4.8 %, disph +2.1 % meet
-// it; ydisph (+12 %: its density at the front is noisy, peaks of 7.9 against the strong-shock
-// limit 4, so the peak shell is not the shock) and volume (-13.8 %: the peak lags) do not, and
-// are held to what they do so that a regression still fails.
+// Bounds: the (front within 5 %, energy beyond 1.3 R below 1e-4 of E, L1 ρ within 1.5x of
+// standard SPH's) where a formulation meets them; otherwise what it does, with about 30 % margin,
+// so that a regression still fails (tests/hard/README.md, "Sedov"). disph and ydisph with their
+// default settings carry the precursor (energy ahead 5.6e-2 in 2D, 4.7e-3 in 3D);
+// SedovPrecursorTest.cpp holds their remedy (hFrom: number, viscosityDensity: mass) to the
+// issue's bounds.
 TEST_P(Hard, Sedov2D) {
-    sedov({"sedov2D", 2, 1.15379, 1.0 / 48, 0.05, {{"standardSPH", 0.05}, {"disph", 0.05}, {"ydisph", 0.15}, {"volume", 0.16}}},
-          GetParam(), sedovOutcome.at(GetParam()));
+    const std::map<std::string, SedovBounds> bounds = {
+        {"standardSPH", {0.05, 1e-5, 0.15}},
+        {"disph", {0.19, 0.08, 0.40}},  // precursor: 5.6e-2 of E ahead, front +14 %
+        {"ydisph", {0.53, 0.08, 0.40}}, // precursor: 5.8e-2 of E ahead, front +41 %
+        {"volume", {0.16, 1e-5, 0.21}}, // front at -12 %
+    };
+    const std::string f = GetParam();
+    runSedov(sedov2D(), "type: " + f, f, bounds.at(f));
 }
-// Measured at 20^3: standardSPH -2.0 % meets the 5 %; volume -5.04 % misses it by a hair (held
-// to 6 %); disph +65 % and ydisph +67 % miss it badly (held to 80 %): their ρ = m q / U is far
-// above the strong-shock limit 4 at the front (8.3 and 9.4), where cold particles sit next to hot
-// ones, so the densest shell is not the shock (tests/hard/README.md).
 TEST_P(Hard, Sedov3D) {
-    sedov({"sedov3D", 3, 1.15167, 0.05, 0.03, {{"standardSPH", 0.05}, {"volume", 0.06}, {"disph", 0.8}, {"ydisph", 0.8}}},
-          GetParam(), sedovOutcome.at(GetParam()));
+    const std::map<std::string, SedovBounds> bounds = {
+        {"standardSPH", {0.15, 1.2e-4, 0.15}}, // 20^3: the front is hardly resolved (-11.6 %)
+        {"disph", {0.16, 6.5e-3, 0.47}},       // precursor: 4.7e-3 of E ahead, front +12 %
+        {"ydisph", {0.16, 7.5e-3, 0.47}},      // precursor: 5.4e-3 of E ahead, front +12 %
+        {"volume", {0.22, 6e-5, 0.15}},        // front at -16.7 %
+    };
+    const std::string f = GetParam();
+    runSedov(sedov3D(), "type: " + f, f, bounds.at(f));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include "eos/IdealGas.hpp"
 #include "formulations/common/GradH.hpp"
 #include "formulations/common/KernelSum.hpp"
+#include "formulations/common/MassDensity.hpp"
 #include "formulations/common/ParticleError.hpp"
 #include "formulations/common/PressureForce.hpp"
 
@@ -23,12 +24,14 @@ const char* const crossField = "DisphGradHCross";   // g_i of the cross grad-h t
 const char* const unitField = "DisphUnitWeight";    // x̃_j = 1: the h weight of hFrom: number
 } // namespace
 
-DISPH::DISPH(double pressureFloor, bool hFromNumber) : pressureFloor_(pressureFloor), hFromNumber_(hFromNumber) {}
+DISPH::DISPH(double pressureFloor, bool hFromNumber, bool massDensityForViscosity)
+    : pressureFloor_(pressureFloor), hFromNumber_(hFromNumber), massDensityForViscosity_(massDensityForViscosity) {}
 
 std::string DISPH::describe() const {
     std::string s = "disph: pressure-energy DISPH, q = sum m u W, P = (gamma-1) q, grad-h terms (Hopkins 2013)";
     if (pressureFloor_ > 0) s += fmt::format(", pressure floor {:g}", pressureFloor_);
     s += hFromNumber_ ? ", h from the number density sum W" : ", h from U/q";
+    if (massDensityForViscosity_) s += ", viscosity with the mass density sum m W";
     return s;
 }
 
@@ -42,6 +45,7 @@ void DISPH::declareFields(Particles& p) const {
         p.addScalar(crossField, false);
         p.addScalar(unitField, false);
     }
+    if (massDensityForViscosity_) p.addScalar(field::massDensity, false);
 }
 
 const std::vector<double>& DISPH::gammas(const Materials& materials) {
@@ -132,11 +136,13 @@ void DISPH::computeState(StepContext& ctx) {
         }
         c[i] = ctx.materials.eos(mat[i]).soundSpeed(rho[i], u[i]);
     });
+    if (massDensityForViscosity_) computeMassDensity(ctx, invH_);
 }
 
 std::vector<std::string> DISPH::ghostFields() const {
     std::vector<std::string> g = {field::density, field::pressure, field::soundSpeed, weightField, factorField};
     if (hFromNumber_) g.push_back(crossField);
+    if (massDensityForViscosity_) g.push_back(field::massDensity);
     return g;
 }
 
@@ -160,9 +166,11 @@ const bool registered = formulationRegistry().add(
       ParamSpec::word("hFrom", "energy",
                       "energy: h = eta (U/q)^(1/D), jumps with U at a contact; number: h = eta (1/sum W)^(1/D), "
                       "smooth across a contact (Saitoh & Makino 2013, Hopkins 2013)",
-                      {"energy", "number"})},
+                      {"energy", "number"}),
+      viscosityDensityParam("disph", "m q / U")},
      [](const Params& p) {
-         return std::make_unique<DISPH>(p.real("pressureFloor"), p.word("hFrom") == "number");
+         return std::make_unique<DISPH>(p.real("pressureFloor"), p.word("hFrom") == "number",
+                                        p.word("viscosityDensity") == "mass");
      }});
 } // namespace
 

@@ -9,7 +9,9 @@ class DISPH final : public Formulation {
 public:
     // pressureFloor > 0: P_i = max((γ-1) q_i, floor); 0: no floor. hFromNumber: h from the
     // number density n = Σ W instead of U/q (smooth across a contact where U jumps).
-    DISPH(double pressureFloor, bool hFromNumber);
+    // massDensityForViscosity: write MassDensity = Σ m W for the artificial viscosity
+    // (common/MassDensity.hpp).
+    DISPH(double pressureFloor, bool hFromNumber, bool massDensityForViscosity);
     std::string name() const override { return "disph"; }
     std::string describe() const override;
     void declareFields(Particles& p) const override;
@@ -27,6 +29,7 @@ private:
 
     double pressureFloor_;
     bool hFromNumber_;
+    bool massDensityForViscosity_;
     std::vector<double> dqdh_;           // ∂q/∂h at the solved h (hFrom: number)
     std::vector<double> gamma_;
     const Materials* gammaOf_ = nullptr; // the materials gamma_ was taken from

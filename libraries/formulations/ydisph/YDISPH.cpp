@@ -5,6 +5,7 @@
 #include "formulations/common/EosEvaluation.hpp"
 #include "formulations/common/GradH.hpp"
 #include "formulations/common/KernelSum.hpp"
+#include "formulations/common/MassDensity.hpp"
 #include "formulations/common/ParticleError.hpp"
 #include "formulations/common/PrescribedDensity.hpp"
 #include "formulations/common/PressureForce.hpp"
@@ -33,6 +34,8 @@ std::string YDISPH::describe() const {
                                 "after each step (tolerance {:g}, at most {} iterations)",
                                 settings_.alpha, settings_.tolerance, settings_.maxIterations);
     if (settings_.pressureFloor > 0) s += fmt::format(", pressure floor {:g}", settings_.pressureFloor);
+    if (settings_.massDensityForViscosity) s += ", viscosity with the mass density sum m W";
+    if (settings_.hFromNumber) s += ", h from the number density sum W";
     return s;
 }
 
@@ -44,6 +47,7 @@ void YDISPH::declareFields(Particles& p) const {
     p.addScalar(factorField, false);
     p.addScalar(crossField, false);
     if (settings_.alpha != 1) p.addScalar(zField, false);
+    if (settings_.massDensityForViscosity) p.addScalar(field::massDensity, false);
 }
 
 std::vector<EvolvedField> YDISPH::evolvedFields() const {
@@ -53,6 +57,10 @@ std::vector<EvolvedField> YDISPH::evolvedFields() const {
 const double* YDISPH::smoothingWeights(Particles& p) {
     // Before initialise() there is no Y yet: h from the masses (see PrescribedDensity.hpp).
     if (!initialised_) return p.scalar(field::mass);
+    if (settings_.hFromNumber) {
+        ones_.assign(p.total(), 1.0);
+        return ones_.data();
+    }
     const double* Y = p.scalar(field::pressureVolume);
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!(Y[i] > 0) || !std::isfinite(Y[i])) {
@@ -91,6 +99,7 @@ void YDISPH::computeState(StepContext& ctx) {
     if (!initialised_) {
         usePrescribedDensity(ctx);
         evaluateEos(ctx);
+        if (settings_.massDensityForViscosity) computeMassDensity(ctx, invH_);
         return;
     }
     const int D = p.dim();
@@ -99,8 +108,17 @@ void YDISPH::computeState(StepContext& ctx) {
     const double* m = p.scalar(field::mass);
     const double* u = p.scalar(field::internalEnergy);
     const double* Y = p.scalar(field::pressureVolume);
-    const double* s = p.scalar(field::kernelSum); // Σ Y W: the pressure estimate
-    const double* dsdh = p.scalar("KernelSumDh");
+    // s = Σ Y W, the pressure estimate, and ∂s/∂h. With hFrom: number the h solve summed n = Σ W
+    // instead: s is then a second sum at that h, and f̃ (below) is the grad-h factor of n.
+    const double* numberSum = p.scalar(field::kernelSum);
+    const double* dndh = p.scalar("KernelSumDh");
+    if (settings_.hFromNumber) {
+        resizeExact(ySum_, n);
+        resizeExact(dySumDh_, n);
+        kernelSum(ctx, Y, invH_, ySum_.data(), dySumDh_.data());
+    }
+    const double* s = settings_.hFromNumber ? ySum_.data() : numberSum;
+    const double* dsdh = settings_.hFromNumber ? dySumDh_.data() : dndh;
     const double* h = p.scalar(field::smoothingLength);
     double* rho = p.scalar(field::density);
     double* P = p.scalar(field::pressure);
@@ -115,7 +133,7 @@ void YDISPH::computeState(StepContext& ctx) {
         }
         P[i] = pressureOf(s[i]);
         rho[i] = m[i] * s[i] / Y[i];
-        f[i] = gradHFactor(h[i], s[i], dsdh[i], D);
+        f[i] = settings_.hFromNumber ? gradHFactor(h[i], numberSum[i], dndh[i], D) : gradHFactor(h[i], s[i], dsdh[i], D);
         const EquationOfState& eos = ctx.materials.eos(mat[i]);
         c[i] = eos.soundSpeed(rho[i], u[i]);
         // Without a floor, a state where the EOS has no positive pressure is outside Y-DISPH.
@@ -133,6 +151,7 @@ void YDISPH::computeState(StepContext& ctx) {
 
     // The force's volume weight Z = p^α V (V = Y/p) and its kernel sum y; for α = 1, Z = Y, y = p.
     std::vector<double> y(s, s + n), dydh(dsdh, dsdh + n);
+    const double* hSum = settings_.hFromNumber ? numberSum : s; // the sum that set h: Σ x̃ W
     if (alpha != 1) {
         double* Z = p.scalar(zField);
         for (std::size_t i = 0; i < n; ++i) Z[i] = std::pow(P[i], alpha) * Y[i] / s[i];
@@ -144,17 +163,20 @@ void YDISPH::computeState(StepContext& ctx) {
     resizeExact(divScale_, n);
     for (std::size_t i = 0; i < n; ++i) {
         Pi[i] = P[i] / (y[i] * y[i]);
-        // x_j f_ij = x_j - g_i Y_j (Hopkins 2013); for α = 1 this is Y_j f_i.
-        // A capped h (the h solve reports ∂s/∂h = 0) does not move with the particles: no cross term.
-        g[i] = dsdh[i] == 0 ? 0.0 : h[i] * dydh[i] / (D * s[i]) * f[i];
+        // x_j f_ij = x_j - g_i x̃_j (Hopkins 2013), x̃ = Y (h from Y/p; for α = 1 this is Y_j f_i)
+        // or 1 (hFrom: number). A capped h (the h solve reports ∂/∂h = 0) does not move with the
+        // particles: no cross term.
+        g[i] = dndh[i] == 0 ? 0.0 : h[i] * dydh[i] / (D * hSum[i]) * f[i];
         divScale_[i] = 1.0 / y[i];
     }
+    if (settings_.massDensityForViscosity) computeMassDensity(ctx, invH_);
 }
 
 std::vector<std::string> YDISPH::ghostFields() const {
     std::vector<std::string> g = {field::density, field::pressure, field::soundSpeed, field::pressureVolume,
                                   factorField, crossField};
     if (settings_.alpha != 1) g.push_back(zField);
+    if (settings_.massDensityForViscosity) g.push_back(field::massDensity);
     return g;
 }
 
@@ -166,7 +188,7 @@ void YDISPH::computeRates(StepContext& ctx) {
     w.x = settings_.alpha != 1 ? p.scalar(zField) : p.scalar(field::pressureVolume);
     w.pi = p.scalar(factorField);
     w.g = p.scalar(crossField);
-    w.xTilde = p.scalar(field::pressureVolume);
+    w.xTilde = settings_.hFromNumber ? ones_.data() : p.scalar(field::pressureVolume);
     resizeExact(divSum_, n);
     addPressureForces(ctx, w, invH_, divSum_.data());
     // dY/dt = Y (1 - Γ) ∇·v with the same ∇·v as the energy equation (dU/dt = -p ΔV ∇·v).
@@ -267,13 +289,20 @@ const bool registered = formulationRegistry().add(
           .above(0).below(1),
       ParamSpec::integer("maxIterations", 10, "cap on reconciliation iterations per step (0: no reconciliation)")
           .atLeast(0),
-      ParamSpec::real("pressureFloor", 0, "lower bound on p (0: none; then p <= 0 stops the run)").atLeast(0)},
+      ParamSpec::real("pressureFloor", 0, "lower bound on p (0: none; then p <= 0 stops the run)").atLeast(0),
+      viscosityDensityParam("ydisph", "m p / Y"),
+      ParamSpec::word("hFrom", "pressure",
+                      "pressure: h = eta (Y/p)^(1/D), the Y-DISPH volume; number: h = eta (1/sum W)^(1/D) with "
+                      "the cross grad-h term (as disph's hFrom: number)",
+                      {"pressure", "number"})},
      [](const Params& p) {
          YDISPHSettings s;
          s.alpha = p.real("alpha");
          s.tolerance = p.real("tolerance");
          s.maxIterations = static_cast<int>(p.integer("maxIterations"));
          s.pressureFloor = p.real("pressureFloor");
+         s.massDensityForViscosity = p.word("viscosityDensity") == "mass";
+         s.hFromNumber = p.word("hFrom") == "number";
          return std::make_unique<YDISPH>(s);
      }});
 } // namespace

@@ -13,6 +13,8 @@ struct YDISPHSettings {
     double tolerance = 1e-10;  // reconciliation stops at max |P_EOS - p| / p below this
     int maxIterations = 10;    // reconciliation cap per step (0: no reconciliation)
     double pressureFloor = 0;  // p = max(Σ Y W, floor); 0: none
+    bool massDensityForViscosity = false; // MassDensity = Σ m W for the viscosity (common/MassDensity.hpp)
+    bool hFromNumber = false;  // h from n = Σ W (with the cross grad-h term) instead of Y/p
 };
 
 class YDISPH final : public Formulation {
@@ -27,7 +29,7 @@ public:
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;
     std::size_t scratchBytes() const override {
-        return heldBytes(gamma_, divScale_, divSum_, sum_, rho_, pressure_, invH_);
+        return heldBytes(gamma_, divScale_, divSum_, sum_, rho_, pressure_, invH_, ySum_, dySumDh_, ones_);
     }
     std::vector<EvolvedField> evolvedFields() const override;
     void afterUpdate(StepContext& ctx) override;
@@ -57,6 +59,8 @@ private:
     std::vector<double> divScale_; // (∇·v)_i = -S_i * divScale_i
     std::vector<double> divSum_;   // S_i
     std::vector<double> sum_, rho_, pressure_; // reconciliation scratch
+    std::vector<double> ySum_, dySumDh_;         // p = Σ Y W and ∂p/∂h at the h of n (hFrom: number)
+    std::vector<double> ones_;                   // x̃ = 1: the h weight of hFrom: number
     std::vector<double> invH_;
     // Reconciliation statistics.
     long steps_ = 0, iterations_ = 0, cappedSteps_ = 0;

@@ -1,6 +1,7 @@
 #include "physics/artificialViscosity/ArtificialViscosity.hpp"
 
 #include "core/FieldNames.hpp"
+#include "formulations/common/MassDensity.hpp"
 #include "formulations/common/PairLoop.hpp"
 
 #include <fmt/format.h>
@@ -37,13 +38,22 @@ std::vector<std::string> ArtificialViscosity::ghostFields() const {
     return g;
 }
 
+// The pair terms below are standard SPH's (m_j weights, 1/ρ̄_ij), consistent with a mass-sum
+// density: the formulation's MassDensity where it writes one (disph, ydisph, whose own Density
+// is not a mass sum; formulations/common/MassDensity.hpp says why), else its Density.
+namespace {
+const double* viscosityDensity(const Particles& p) {
+    return p.scalar(p.has(field::massDensity) ? field::massDensity : field::density);
+}
+} // namespace
+
 // ∇·v and |∇×v| for the Balsara switch and the time-dependent α; then both switches.
 void ArtificialViscosity::prepare(StepContext& ctx) {
     if (!balsara_ && !switch_) return;
     Particles& p = ctx.particles;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
-    const double* rho = p.scalar(field::density);
+    const double* rho = viscosityDensity(p);
     const double* c = p.scalar(field::soundSpeed);
     const double* h = p.scalar(field::smoothingLength);
     double* div = p.scalar(field::velocityDivergence);
@@ -94,7 +104,7 @@ void ArtificialViscosity::addRates(StepContext& ctx) {
     Particles& p = ctx.particles;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
-    const double* rho = p.scalar(field::density);
+    const double* rho = viscosityDensity(p);
     const double* c = p.scalar(field::soundSpeed);
     const double* B = balsara_ ? p.scalar(field::balsara) : nullptr;
     const double* A = switch_ ? p.scalar(field::viscosityAlpha) : nullptr;

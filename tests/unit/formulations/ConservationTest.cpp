@@ -25,6 +25,8 @@ const Variant variants[] = {
     {"ydisph", "{type: ydisph}"},
     {"ydisphAlphaHalf", "{type: ydisph, alpha: 0.5}"},
     {"ydisphAlphaZero", "{type: ydisph, alpha: 0}"},
+    {"ydisphNumberH", "{type: ydisph, hFrom: number}"},
+    {"ydisphNumberHAlphaHalf", "{type: ydisph, alpha: 0.5, hFrom: number}"},
     {"volume", "{type: volume}"},
     {"volumeKernel", "{type: volume, correction: kernel}"},
     {"volumeNormalised", "{type: volume, divergence: normalised}"},

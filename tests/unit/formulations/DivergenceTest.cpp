@@ -55,6 +55,8 @@ TEST_P(UniformExpansion, DivergenceIsDTimesTheRate) {
         {"Y/p (ydisph, dY/dt)", "{type: ydisph}", fromY, 1e-12},
         // Z = p^α V with h from Y: exact only with the cross grad-h term g_i Y_j.
         {"Z/y (ydisph a=0.5)", "{type: ydisph, alpha: 0.5}", fromY, 1e-12},
+        {"Y/p, h from n (ydisph)", "{type: ydisph, hFrom: number}", fromY, 1e-12},
+        {"Z/y, h from n (ydisph a=0.5)", "{type: ydisph, alpha: 0.5, hFrom: number}", fromY, 1e-12},
         {"V (volume)", "{type: volume}", fromVolume, 1e-2}, // measured 2.4e-3, 4.7e-3, 8.3e-3
         {"V (volume, normalised)", "{type: volume, divergence: normalised}", fromVolume, 1e-12},
     };
@@ -88,7 +90,7 @@ TEST_P(UniformExpansion, DivergenceIsDTimesTheRate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryVolumeEstimate, UniformExpansion,
-                         ::testing::Combine(::testing::Range(0, 8), ::testing::Values(1, 2, 3)));
+                         ::testing::Combine(::testing::Range(0, 10), ::testing::Values(1, 2, 3)));
 
 } // namespace
 } // namespace shizuku::test
