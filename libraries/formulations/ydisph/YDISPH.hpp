@@ -14,6 +14,8 @@ struct YDISPHSettings {
     int maxIterations = 10;    // reconciliation cap per step (0: no reconciliation)
     bool newton = true;        // Newton steps on the pressure (PressureCorrection.hpp); false: the note's fixed point
     double pressureFloor = 0;  // p = max(Σ Y W, floor); 0: none
+    bool massDensityForViscosity = false; // MassDensity = Σ m W for the viscosity (common/MassDensity.hpp)
+    bool hFromNumber = false;  // h from n = Σ W (with the cross grad-h term) instead of Y/p
 };
 
 class YDISPH final : public Formulation {
@@ -28,7 +30,8 @@ public:
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;
     std::size_t scratchBytes() const override {
-        return heldBytes(gamma_, divScale_, divSum_, sum_, rho_, pressure_, invH_, pUsed_, dYdp_, delta_);
+        return heldBytes(gamma_, divScale_, divSum_, sum_, rho_, pressure_, invH_, pUsed_, dYdp_, delta_, ySum_,
+                         dySumDh_, ones_);
     }
     std::vector<EvolvedField> evolvedFields() const override;
     void afterUpdate(StepContext& ctx) override;
@@ -68,6 +71,8 @@ private:
     std::vector<double> divSum_;   // S_i
     std::vector<double> sum_, rho_, pressure_; // reconciliation scratch
     std::vector<double> pUsed_, dYdp_, delta_;   // Newton scratch
+    std::vector<double> ySum_, dySumDh_;         // p = Σ Y W and ∂p/∂h at the h of n (hFrom: number)
+    std::vector<double> ones_;                   // x̃ = 1: the h weight of hFrom: number
     std::vector<double> invH_;
     // Reconciliation statistics.
     long steps_ = 0, iterations_ = 0, cappedSteps_ = 0;
