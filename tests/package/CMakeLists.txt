@@ -10,7 +10,7 @@ set_tests_properties(package_deb_smoke PROPERTIES LABELS "package;plugin" TIMEOU
   PASS_REGULAR_EXPRESSION "package ok")
 
 # -version of every application: the project version and the git revision it was built from.
-foreach(app sphSolve sphInit sphSample sphStudy)
+foreach(app sphSolve sphInit sphSample sphStudy sphEdit)
   add_test(NAME version_${app} COMMAND $<TARGET_FILE:${app}> -version)
   set_tests_properties(version_${app} PROPERTIES LABELS "case"
     PASS_REGULAR_EXPRESSION "^Shizuku ${PROJECT_VERSION} \\(git revision ([0-9a-f]+(-dirty)?|unknown)\\)")
