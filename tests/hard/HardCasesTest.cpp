@@ -9,6 +9,8 @@
 #include "exact/ExactSolution.hpp"
 #include "io/VtpReader.hpp"
 
+#include <cmath>
+
 namespace shizuku::testing {
 namespace {
 
@@ -164,6 +166,30 @@ TEST_P(Hard, Toro3PressureRatio1e5) {
     riemann({"toro3", {1, 0, 1000}, {1, 0, 0.01}, -0.5, 0.5,
              {{"standardSPH", {0.08, 14}}, {"disph", {0.18, 19}}, {"ydisph", {0.18, 19}}, {"volume", {0.28, 35}}}},
             GetParam());
+}
+
+// Volume SPH on Toro 3 at 1 000 and 2 000 particles (libraries/formulations/volume/README.md,
+// "Which default"): with the normalised divergence and the kernel correction, the choice for
+// shocks without a free surface, L1(ρ) falls at least as N^-0.8 (measured 0.96 from 1 000 to
+// 4 000). The note's form, the default for free surfaces, stays near 0.2 (measured 0.206 and 0.202).
+double toro3VolumeL1(const std::string& formulation, const std::string& spacing) {
+    HardRun r = prepareHard("toro3", formulation,
+                            [&](CaseCopy& c) { c.replace("system/initDict", "spacing: 0.005", "spacing: " + spacing); });
+    r.sim->run();
+    RiemannExact exact({1, 0, 1000}, {1, 0, 0.01}, 1.4, 0.0, std::make_pair(-1.0, 1.0));
+    const double l1 = riemannErrors(r.sim->particles(), exact, r.sim->time(), -0.5, 0.5).density;
+    report("toro3", formulation + " dx " + spacing, "L1rho", l1);
+    return l1;
+}
+TEST(HardToro3, VolumeWithTheKernelCorrectionConvergesOnAStrongShock) {
+    const std::string f = "type: volume, divergence: normalised, correction: kernel";
+    const double coarse = toro3VolumeL1(f, "0.002"), fine = toro3VolumeL1(f, "0.001");
+    EXPECT_LT(fine, coarse / std::pow(2.0, 0.8)) << coarse << " -> " << fine;
+    EXPECT_LT(fine, 0.015);
+}
+TEST(HardToro3, VolumeNoteFormDoesNotConvergeOnAStrongShock) {
+    // Asserted so that a change which makes it converge is noticed and the README updated.
+    EXPECT_GT(toro3VolumeL1("type: volume", "0.002"), 0.15);
 }
 
 // Woodward-Colella blast waves: no exact solution after the waves meet; no NaN, u > 0, energy
