@@ -14,6 +14,17 @@ if(SHIZUKU_NATIVE)
   add_compile_options($<$<CONFIG:Release>:-march=native>)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Sanitizers on every target, e.g. -DSHIZUKU_SANITIZE=address,undefined (etc/runSanitizers.sh
+# builds the tree so in build-asan/ and runs the tests there). A UBSan report stops the program,
+# so that a test fails on it instead of printing and passing.
+set(SHIZUKU_SANITIZE "" CACHE STRING "Sanitizers for every target (-fsanitize=...), e.g. address,undefined; empty: none")
+if(SHIZUKU_SANITIZE)
+  add_compile_options(-fsanitize=${SHIZUKU_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SHIZUKU_SANITIZE})
+  if(SHIZUKU_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
 
 include(GNUInstallDirs)
 # Installed binaries find the framework libraries through a RUNPATH relative to themselves (so an

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer target over "bytes -> dictionaries -> validated case" (tests/fuzz) with
-# clang, ASan and UBSan in its own build directory, seeds a corpus from the tutorials' dictionaries
-# and runs it for a set time:
+# Builds the libFuzzer targets of tests/fuzz with clang, ASan and UBSan in its own build directory,
+# seeds their corpora and runs each for a set time:
 #     etc/runFuzzer.sh <seconds> [build-dir]        (default build dir: build-fuzz)
-# Crashes are written to <build-dir>/crashes/; the grown corpus is kept in <build-dir>/corpus/ so
-# that a second run continues where the first stopped. libFuzzer's last lines give the number of
-# executions ("Done N runs in S second(s)").
+#     TARGETS="vtpFuzzer" etc/runFuzzer.sh 60       (only some; default: all three)
+# caseFuzzer (case dictionaries) is seeded from the tutorials' and hard cases' dictionaries,
+# vtpFuzzer (.vtp files) from tests/fuzz/seeds/ and the solver's own output, studyDictFuzzer from
+# the tutorials' studyDicts. Crashes are written to <build-dir>/crashes/<target>/; the grown corpus
+# is kept in <build-dir>/corpus/<target>/ so that a second run continues where the first stopped.
+# libFuzzer's last lines give the number of executions ("Done N runs in S second(s)").
 set -euo pipefail
 seconds=${1:?usage: etc/runFuzzer.sh <seconds> [build-dir]}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,11 +21,17 @@ if [ ! -f "$build/build.ninja" ]; then
     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link $san" \
     -DCMAKE_EXE_LINKER_FLAGS="$san" -DCMAKE_SHARED_LINKER_FLAGS="$san"
 fi
-ninja -C "$build" -j"$jobs" caseFuzzer
+targets=${TARGETS:-caseFuzzer vtpFuzzer studyDictFuzzer}
+# shellcheck disable=SC2086
+ninja -C "$build" -j"$jobs" $targets
 
-# Seeds: each tutorial case's four dictionaries, joined by "%%" lines (the target's input format).
-seeds="$build/seeds"
-mkdir -p "$seeds" "$build/corpus" "$build/crashes"
+# caseFuzzer's seeds: each tutorial case's four dictionaries, joined by "%%" lines (its input format).
+seeds="$build/seeds/caseFuzzer"
+mkdir -p "$seeds" "$build/seeds/vtpFuzzer" "$build/seeds/studyDictFuzzer"
+cp "$root"/tests/fuzz/seeds/*.vtp "$build/seeds/vtpFuzzer/"
+for study in $(find "$root/tutorials" -name studyDict | sort); do
+  cp "$study" "$build/seeds/studyDictFuzzer/$(echo "${study#$root/}" | tr '/' '_')"
+done
 for control in $(find "$root/tutorials" "$root/tests/hard/cases" -path '*/system/controlDict' | sort); do
   dir=$(dirname "$(dirname "$control")")
   name=$(echo "${dir#$root/}" | tr '/' '_')
@@ -40,11 +48,18 @@ done
 # One input normally takes well under a second; -timeout is generous because on a loaded machine
 # at nice 19 a starved process once took more than 10 s over an input that runs in 0.1 s.
 cd "$build"
-start=$(date +%s)
-set +e
-./bin/caseFuzzer -max_total_time="$seconds" -timeout=120 -rss_limit_mb=2048 \
-  -dict="$root/tests/fuzz/case.dict" -artifact_prefix="$build/crashes/" -print_final_stats=1 \
-  "$build/corpus" "$seeds"
-rc=$?
-echo "caseFuzzer exit code $rc after $(( $(date +%s) - start )) s of fuzzing"
-exit $rc
+declare -A dict=([caseFuzzer]=case.dict [vtpFuzzer]=vtp.dict [studyDictFuzzer]=study.dict)
+worst=0
+for target in $targets; do
+  mkdir -p "$build/corpus/$target" "$build/crashes/$target"
+  start=$(date +%s)
+  set +e
+  SHIZUKU_FUZZ_SEEDS="$build/seeds/$target" ./bin/$target -max_total_time="$seconds" -timeout=120 -rss_limit_mb=2048 \
+    -dict="$root/tests/fuzz/${dict[$target]}" -artifact_prefix="$build/crashes/$target/" -print_final_stats=1 \
+    "$build/corpus/$target" "$build/seeds/$target"
+  rc=$?
+  set -e
+  echo "$target exit code $rc after $(( $(date +%s) - start )) s of fuzzing"
+  [ "$rc" -gt "$worst" ] && worst=$rc
+done
+exit $worst

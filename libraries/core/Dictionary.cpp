@@ -10,29 +10,63 @@ namespace shizuku {
 namespace {
 std::string describeYamlError(const YAML::Exception& e) { return e.msg; }
 
-// yaml-cpp accepts a key twice in one map and look-ups then see only the first: a repeated
-// 'endTime' would be silently ignored. Refuse it, naming both lines.
-void rejectDuplicateKeys(const YAML::Node& n, const std::string& path, const std::string& file) {
-    if (n.IsSequence()) {
-        for (std::size_t i = 0; i < n.size(); ++i) rejectDuplicateKeys(n[i], path + fmt::format("[{}]", i), file);
-        return;
-    }
-    if (!n.IsMap()) return;
-    std::map<std::string, int> seen; // key -> 1-based line
-    for (auto it = n.begin(); it != n.end(); ++it) {
-        if (!it->first.IsScalar()) continue;
-        const std::string& key = it->first.Scalar();
-        const int line = it->first.Mark().line + 1;
-        const std::string full = path.empty() ? key : path + "." + key;
-        auto [where, inserted] = seen.emplace(key, line);
-        if (!inserted) {
-            throw InputError(file, line, full,
-                             fmt::format("duplicate key (first given at line {}); remove one of them",
-                                         where->second));
+// Limits on a dictionary's shape. yaml-cpp shares one node among all the aliases of an anchor, so
+// nine levels of `&lN [*lN-1, ... x9]` are a few lines of text but 9^9 nodes to anyone who walks
+// them (every check below, the unread-key scan, the copy written next to the output). Nodes are
+// counted as walked, aliases expanded, and the walk stops at the budget: no case file comes near it
+// (the largest dictionaries of the tutorials have a few hundred nodes).
+constexpr std::size_t maxNodes = 100000;
+constexpr int maxDepth = 64;
+
+// One walk over the parsed file that refuses what a look-up would silently get wrong or what
+// would make later walks explode: a key given twice in one map (yaml-cpp keeps both and look-ups
+// see only the first, so a repeated 'endTime' would be ignored), a key that is not a plain word
+// (a list or a map as key: `? [a, b] : 1`, which no look-up can name), nesting deeper than
+// maxDepth and more than maxNodes nodes.
+class ShapeCheck {
+public:
+    explicit ShapeCheck(std::string file) : file_(std::move(file)) {}
+    void walk(const YAML::Node& n, const std::string& path, int depth) {
+        const int line = n.Mark().line + 1;
+        if (++nodes_ > maxNodes) {
+            throw InputError(file_, line, path,
+                             fmt::format("more than {} entries once aliases (*name) are expanded: a dictionary this "
+                                         "large is not a case file (an alias bomb?); write the entries out or use fewer "
+                                         "aliases",
+                                         maxNodes));
         }
-        rejectDuplicateKeys(it->second, full, file);
+        if (depth > maxDepth) {
+            throw InputError(file_, line, path, fmt::format("nested more than {} levels deep", maxDepth));
+        }
+        if (n.IsSequence()) {
+            for (std::size_t i = 0; i < n.size(); ++i) walk(n[i], path + fmt::format("[{}]", i), depth + 1);
+            return;
+        }
+        if (!n.IsMap()) return;
+        std::map<std::string, int> seen; // key -> 1-based line
+        for (auto it = n.begin(); it != n.end(); ++it) {
+            const int keyLine = it->first.Mark().line + 1;
+            if (!it->first.IsScalar()) {
+                throw InputError(file_, keyLine, path,
+                                 fmt::format("a key must be a plain word, not {}",
+                                             it->first.IsNull() ? "empty" : "a list or a dictionary"));
+            }
+            const std::string& key = it->first.Scalar();
+            const std::string full = path.empty() ? key : path + "." + key;
+            auto [where, inserted] = seen.emplace(key, keyLine);
+            if (!inserted) {
+                throw InputError(file_, keyLine, full,
+                                 fmt::format("duplicate key (first given at line {}); remove one of them",
+                                             where->second));
+            }
+            walk(it->second, full, depth + 1);
+        }
     }
-}
+
+private:
+    std::string file_;
+    std::size_t nodes_ = 0;
+};
 } // namespace
 
 Dictionary Dictionary::fromFile(const std::filesystem::path& file) {
@@ -45,6 +79,12 @@ Dictionary Dictionary::fromFile(const std::filesystem::path& file) {
     if (!in) {
         throw InputError(file.string(), 0, "", "cannot open file (does it exist and is it readable?)");
     }
+    // Case dictionaries are a few kB; yaml-cpp takes seconds over megabytes (a 10 MB value: 2.6 s).
+    constexpr std::uintmax_t maxFileBytes = 1 << 20;
+    if (const std::uintmax_t size = std::filesystem::file_size(file, ec); !ec && size > maxFileBytes) {
+        throw InputError(file.string(), 0, "",
+                         fmt::format("{} bytes: a dictionary file may hold at most {} (1 MiB)", size, maxFileBytes));
+    }
     std::stringstream text;
     text << in.rdbuf();
     if (in.bad()) throw InputError(file.string(), 0, "", "read error");
@@ -55,16 +95,23 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& na
     auto state = std::make_shared<State>();
     state->file = name;
     try {
-        state->root = YAML::Load(text);
+        // Every document, not only the first: a second one (after '---') would be silently ignored.
+        std::vector<YAML::Node> documents = YAML::LoadAll(text);
+        if (documents.size() > 1) {
+            throw InputError(name, documents[1].Mark().line + 1, "",
+                             "a second YAML document ('---'): a dictionary file holds one; merge them or remove "
+                             "the separator");
+        }
+        if (!documents.empty()) state->root = documents.front();
     } catch (const YAML::Exception& e) {
         throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
-                         "malformed YAML: " + describeYamlError(e));
+                         "malformed YAML: " + abbreviated(describeYamlError(e), 200));
     }
     if (state->root.IsNull()) state->root = YAML::Node(YAML::NodeType::Map);
     if (!state->root.IsMap()) {
         throw InputError(name, 1, "", "expected a dictionary of 'key: value' entries at the top level");
     }
-    rejectDuplicateKeys(state->root, "", name);
+    ShapeCheck(name).walk(state->root, "", 0);
     return Dictionary(state, state->root, "");
 }
 

@@ -2,6 +2,10 @@
 // A YAML dictionary that knows where it came from. Every look-up is typed; every error names the
 // file, the line and the full key path. Keys are tracked as they are read, so that a key nobody
 // read (a typo, an option of another model) is reported instead of silently ignored.
+// A file is refused, naming the line, when it is larger than 1 MiB, holds more than one YAML document, a key that is
+// not a plain word (a list or map as key), a key twice in one map, nesting deeper than 64 levels,
+// or more than 100 000 nodes once aliases are expanded (an alias bomb). Values echoed into a
+// message are shortened (abbreviated(), core/Error.hpp).
 #include "core/Error.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -109,7 +113,7 @@ template <class T> T Dictionary::convert(const std::string& key, const YAML::Nod
         }
         return n.as<T>();
     } catch (const YAML::Exception&) {
-        std::string shown = n.IsScalar() ? "'" + n.Scalar() + "'"
+        std::string shown = n.IsScalar() ? "'" + abbreviated(n.Scalar()) + "'"
                             : n.IsNull()   ? std::string("an empty value")
                                            : std::string("a nested entry");
         throw error(key, std::string("expected ") + detail::TypeName<T>::value + ", got " + shown);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cctype>
 #include <fmt/format.h>
 
 namespace shizuku {
@@ -10,10 +9,11 @@ namespace shizuku {
 namespace {
 std::string formatLocation(const std::string& file, int line, const std::string& key,
                            const std::string& message) {
-    std::string where = file;
+    std::string where = abbreviated(file, 512);
     if (line > 0) where += fmt::format(":{}", line);
-    if (!key.empty()) return fmt::format("{}: '{}': {}", where, key, message);
-    return fmt::format("{}: {}", where, message);
+    std::string text = key.empty() ? fmt::format("{}: {}", where, message)
+                                   : fmt::format("{}: '{}': {}", where, abbreviated(key, 200), message);
+    return abbreviated(text, InputError::maxMessageLength - 64); // room for the "... (N characters in all)"
 }
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
@@ -42,7 +42,18 @@ InputError::InputError(std::string file, int line, std::string key, const std::s
     : std::runtime_error(formatLocation(file, line, key, message)), file_(std::move(file)),
       line_(line), key_(std::move(key)), reason_(message) {}
 
+std::string abbreviated(const std::string& text, std::size_t max) {
+    if (text.size() <= max) return text;
+    std::size_t cut = max;
+    // Not inside a UTF-8 sequence: continuation bytes are 10xxxxxx.
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    return fmt::format("{}... ({} characters in all)", text.substr(0, cut), text.size());
+}
+
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+    // Names are short: a long word is no typo of one, and the edit distance is quadratic.
+    constexpr std::size_t longestName = 100;
+    if (word.size() > longestName) return {};
     std::string best;
     std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
     for (const auto& c : candidates) {

@@ -7,8 +7,10 @@
 
 namespace shizuku {
 
+// The message is capped (maxMessageLength, see abbreviated()): whatever a caller echoes into it.
 class InputError : public std::runtime_error {
 public:
+    static constexpr std::size_t maxMessageLength = 4096;
     InputError(std::string file, int line, std::string key, const std::string& message);
     const std::string& file() const { return file_; }
     int line() const { return line_; }
@@ -33,6 +35,10 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
 
 // " (did you mean 'x'?)" or "".
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
+// `text` itself when it is at most `max` characters, else its first `max` characters and how long
+// it was: a value echoed into a message stays readable (a 10 MB value is not a 10 MB message).
+std::string abbreviated(const std::string& text, std::size_t max = 80);
 
 // "a, b, c"
 std::string joinNames(const std::vector<std::string>& names, const std::string& sep = ", ");

@@ -167,6 +167,13 @@ const ParamSpec& Params::spec(const std::string& name) const {
 
 namespace {
 void checkRange(const Dictionary& d, const ParamSpec& s, double v, const std::string& owner) {
+    // A value the file gives must be a finite number: .inf passes every one-sided range check
+    // and makes an endless run (endTime) or an inf in every state (gamma). Only a declared
+    // default may be infinite (a floor that is off by default, say).
+    if (std::isinf(v) && d.has(s.name)) {
+        throw d.error(s.name, fmt::format("value {} is not a finite number for {}: must be finite{}", v, owner,
+                                          s.rangeText().empty() ? "" : " and " + s.rangeText()));
+    }
     if (std::isnan(v)) {
         throw d.error(s.name, fmt::format("value is not a number (nan) for {}{}", owner,
                                           s.rangeText().empty() ? "" : ": must be " + s.rangeText()));
@@ -196,7 +203,7 @@ std::string Params::word(const std::string& name) const {
     const ParamSpec& s = spec(name);
     std::string v = dict_.get<std::string>(name, s.wordDefault);
     if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), v) == s.choices.end()) {
-        throw dict_.error(name, fmt::format("'{}' is not valid for {}{}. Valid: {}", v, owner_,
+        throw dict_.error(name, fmt::format("'{}' is not valid for {}{}. Valid: {}", abbreviated(v), owner_,
                                             didYouMean(v, s.choices), joinNames(s.choices)));
     }
     return v;

@@ -86,7 +86,7 @@ public:
         std::string type = dict.get<std::string>(typeKey);
         auto it = entries_.find(type);
         if (it == entries_.end()) {
-            throw dict.error(typeKey, fmt::format("unknown {} type '{}'{}. Valid {} types: {}", family_, type,
+            throw dict.error(typeKey, fmt::format("unknown {} type '{}'{}. Valid {} types: {}", family_, abbreviated(type),
                                                   didYouMean(type, names()), family_,
                                                   joinNames(names())));
         }
@@ -105,7 +105,7 @@ public:
                                  std::vector<std::string> extraKeys, Args... args) const {
         auto it = entries_.find(name);
         if (it == entries_.end()) {
-            throw dict.error(fmt::format("unknown {} type '{}'{}. Valid {} types: {}", family_, name,
+            throw dict.error(fmt::format("unknown {} type '{}'{}. Valid {} types: {}", family_, abbreviated(name),
                                          didYouMean(name, names()), family_, joinNames(names())));
         }
         Params p(dict, it->second.params, fmt::format("{} '{}'", family_, name), std::move(extraKeys));

@@ -18,10 +18,14 @@ IntegratorRegistry& integratorRegistry() {
 void linkIntegratorsLibrary() {}
 
 ParamList TimeStepSettings::params() {
+    // The factors' floor: below it a run takes over 100 times the steps of the defaults while its
+    // time-integration error is already far below the spatial one (cfl: 1e-300 ran "with an ETA"
+    // that was never reached).
+    constexpr double minFactor = 1e-3;
     return {
-        ParamSpec::real("cfl", 0.3, "Courant factor: dt <= cfl h / v_sig").above(0).atMost(1),
-        ParamSpec::real("accelerationFactor", 0.25, "dt <= factor sqrt(h / |a|)").above(0).atMost(1),
-        ParamSpec::real("energyFactor", 0.3, "dt <= factor u / |du/dt| where u falls").above(0).atMost(1),
+        ParamSpec::real("cfl", 0.3, "Courant factor: dt <= cfl h / v_sig").atLeast(minFactor).atMost(1),
+        ParamSpec::real("accelerationFactor", 0.25, "dt <= factor sqrt(h / |a|)").atLeast(minFactor).atMost(1),
+        ParamSpec::real("energyFactor", 0.3, "dt <= factor u / |du/dt| where u falls").atLeast(minFactor).atMost(1),
         ParamSpec::real("maxDeltaT", 0, "upper bound on dt (0: none)").atLeast(0),
     };
 }

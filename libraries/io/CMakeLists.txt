@@ -1,6 +1,8 @@
+# The .vtp header is parsed with expat (VtpHeaderCheck) before VTK is trusted with the file.
+find_package(EXPAT REQUIRED)
 # VTK stays a private dependency: the public headers speak only Particles and std types, so
 # libraries that write output do not inherit VTK's include paths or link line.
 shizuku_library(Io
-  SOURCES AtomicFile.cpp VtkMessages.cpp VtpWriter.cpp VtpReader.cpp AppendedDataCheck.cpp PvdSeries.cpp CsvWriter.cpp
+  SOURCES AtomicFile.cpp VtkMessages.cpp VtpWriter.cpp VtpReader.cpp AppendedDataCheck.cpp VtpHeaderCheck.cpp PvdSeries.cpp CsvWriter.cpp
   DEPENDS Shizuku::core
-  PRIVATE_DEPENDS VTK::CommonCore VTK::CommonDataModel VTK::IOXML fmt::fmt)
+  PRIVATE_DEPENDS VTK::CommonCore VTK::CommonDataModel VTK::IOXML fmt::fmt EXPAT::EXPAT)

@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/FieldNames.hpp"
 #include "io/AppendedDataCheck.hpp"
+#include "io/VtpHeaderCheck.hpp"
 #include "io/VtkMessages.hpp"
 
 #include <fmt/format.h>
@@ -106,6 +107,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::filesystem::path& file) {
         fail(file, "not a VTK XML PolyData (.vtp) file" + (why.empty() ? std::string() : ": " + why));
     }
     if (!endsWithClosingTag(file)) fail(file, "truncated .vtp file: it does not end with </VTKFile>");
+    io::checkVtpHeader(file);
     if (std::string why = io::checkAppendedData(file); !why.empty()) fail(file, "corrupt .vtp file: " + why);
     reader->SetFileName(file.c_str());
     try {

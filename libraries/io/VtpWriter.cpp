@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -19,6 +20,8 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 namespace shizuku {
@@ -136,7 +139,16 @@ void writeVtp(const std::filesystem::path& file, const Particles& p, double time
         writer->SetHeaderTypeToUInt64(); // arrays over 4 GiB
         ok = writer->Write();
         if (capture.hasErrors()) ok = 0;
-        messages = capture.summary();
+        // VTK's own messages are a pipeline trace; what failed is in its error code. A full disk
+        // is said as the system says it (its stream does not keep errno).
+        const unsigned long code = writer->GetErrorCode();
+        if (code == vtkErrorCode::OutOfDiskSpaceError) {
+            messages = std::strerror(ENOSPC);
+        } else if (code != vtkErrorCode::NoError) {
+            messages = fmt::format("{} ({})", vtkErrorCode::GetStringFromErrorCode(code), abbreviated(capture.summary(), 300));
+        } else {
+            messages = abbreviated(capture.summary(), 300);
+        }
     }
     if (!ok) {
         std::error_code ignored;

@@ -3,6 +3,7 @@
 #include "core/FieldNames.hpp"
 
 #include <cmath>
+#include <utility>
 #include <fmt/format.h>
 
 namespace shizuku {
@@ -22,6 +23,18 @@ Domain Domain::fromDictionary(const Dictionary& dict, int dim) {
     checkSize(hi.size(), "max");
     checkSize(per.size(), "periodic");
     for (int k = 0; k < dim; ++k) {
+        // An infinite box has no periodic length (fmod by inf leaves every particle where it is:
+        // `periodic: [true]` silently ran non-periodic) and no cell grid.
+        for (const auto& [key, v] : {std::pair{"min", lo[k]}, std::pair{"max", hi[k]}}) {
+            if (!std::isfinite(v)) {
+                throw dict.error(key, fmt::format("{}[{}] = {:g} is not a finite number: the domain must be a finite box",
+                                                  key, k, v));
+            }
+        }
+        if (!std::isfinite(hi[k] - lo[k])) {
+            throw dict.error("max", fmt::format("max[{}] - min[{}] = {:g} - {:g} overflows: the domain must be a finite box",
+                                                k, k, hi[k], lo[k]));
+        }
         if (!(hi[k] > lo[k])) {
             throw dict.error("max", fmt::format("max[{}] = {:g} must exceed min[{}] = {:g}", k, hi[k], k, lo[k]));
         }

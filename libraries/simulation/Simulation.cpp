@@ -3,10 +3,12 @@
 #include "core/FieldNames.hpp"
 #include "core/Log.hpp"
 #include "core/Plugins.hpp"
+#include "core/Threads.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/PvdSeries.hpp"
 #include "io/VtpReader.hpp"
 #include "io/VtpWriter.hpp"
+#include "simulation/InitialParticleChecks.hpp"
 #include "simulation/Watchdog.hpp"
 
 #include <fmt/format.h>
@@ -26,6 +28,32 @@ struct ResetOnExit {
     const std::vector<std::uint32_t>*& target;
     ~ResetOnExit() { target = nullptr; }
 };
+// The most outputs, or checkpoints, a run may schedule up to endTime. An interval far below the
+// run's time scale writes a file every step until the disk is full (writeInterval: 1e-20), and one
+// below the rounding of t never advances the schedule (checkpointInterval: 1e-20 spun forever).
+constexpr double maxScheduled = 100000;
+// The most steps a cap on the step (maxDeltaT) may force on a run up to endTime.
+constexpr double maxStepsCap = 1e9;
+
+void checkInterval(const Params& p, const char* key, double endTime) {
+    const double interval = p.real(key);
+    if (interval > 0 && endTime / interval > maxScheduled) {
+        throw p.error(key, fmt::format("{:g} schedules {:.3g} of them up to endTime {:g}; at most {:g} are allowed: "
+                                       "use 0 (none) or at least {:g}",
+                                       interval, endTime / interval, endTime, maxScheduled, endTime / maxScheduled));
+    }
+}
+
+// A step count is a whole positive number: writeInterval 0.5 with writeControl timeStep was
+// `steps % 0`, a division by zero.
+void checkStepInterval(const Params& p, const char* key) {
+    const double interval = p.real(key);
+    if (interval != 0 && !(interval >= 1 && interval == std::floor(interval) && interval <= 1e15)) {
+        throw p.error(key, fmt::format("{:g} is no step count: with writeControl timeStep it must be a whole number "
+                                       "of steps, at least 1 (or 0: start and end only)",
+                                       interval));
+    }
+}
 } // namespace
 
 ParamList RunControl::params() {
@@ -35,7 +63,7 @@ ParamList RunControl::params() {
         ParamSpec::real("writeInterval", 0, "output interval: simulated time (runTime) or steps (timeStep); 0: start and end only")
             .atLeast(0),
         ParamSpec::integer("maxSteps", 0, "stop after this many steps (0: no limit)").atLeast(0),
-        ParamSpec::integer("threads", 0, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").atLeast(0),
+        ParamSpec::integer("threads", 0, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").atLeast(0).atMost(maxThreads),
         ParamSpec::real("progressInterval", 5, "wall-clock seconds between progress lines").atLeast(0),
         ParamSpec::word("initialParticles", "0/particles.vtp", "initial particles, relative to the case"),
         ParamSpec::words("libs", {}, "plugin libraries to load before the case is read"),
@@ -66,8 +94,18 @@ Simulation::Simulation(const Case& c) : case_(c) {
         control_.startFrom = p.word("startFrom");
         control_.checkpointInterval = p.real("checkpointInterval");
         control_.checkpointEverySteps = p.integer("checkpointEverySteps");
+        if (control_.writeControl == "timeStep") checkStepInterval(p, "writeInterval");
+        if (control_.writeControl == "runTime") checkInterval(p, "writeInterval", control_.endTime);
+        checkInterval(p, "checkpointInterval", control_.endTime);
+        if (control_.threads > 0) {
+            omp_set_num_threads(control_.threads);
+            if (std::string w = oversubscriptionWarning(control_.threads); !w.empty()) {
+                spdlog::warn("{}: threads: {}", p.dict().file(), w);
+            }
+        } else if (std::string why = threadCountProblem(omp_get_max_threads()); !why.empty()) {
+            throw InputError("the environment", 0, "OMP_NUM_THREADS", why);
+        }
     }
-    if (control_.threads > 0) omp_set_num_threads(control_.threads);
 
     const Dictionary& schemes = c.schemes();
     schemes.expect({"dimension", "formulation", "kernel", "smoothingLength", "neighbourSearch", "integrator", "domain"});
@@ -76,6 +114,13 @@ Simulation::Simulation(const Case& c) : case_(c) {
     kernel_ = kernelRegistry().create(schemes.sub("kernel"));
     formulation_ = formulationRegistry().create(schemes.sub("formulation"));
     integrator_ = integratorRegistry().create(schemes.sub("integrator"));
+    if (const double cap = integrator_->timeStep().maxDeltaT; cap > 0 && control_.endTime / cap > maxStepsCap) {
+        throw schemes.sub("integrator").error(
+            "maxDeltaT", fmt::format("{:g} needs at least {:.3g} steps to reach endTime {:g}; at most {:g} are "
+                                     "allowed: use 0 (no cap) or at least {:g}",
+                                     cap, control_.endTime / cap, control_.endTime, maxStepsCap,
+                                     control_.endTime / maxStepsCap));
+    }
     {
         Params p(schemes.subOrEmpty("smoothingLength"), SmoothingLengthSettings::params(), "smoothingLength", {});
         hSettings_ = SmoothingLengthSettings::fromParams(p);
@@ -161,6 +206,13 @@ void Simulation::readInitialParticles() {
                              fmt::format("particle {} has material {} but constant/materials defines {} (0..{})",
                                          particles_.ids()[i], m, materials_.size(), materials_.size() - 1));
         }
+    }
+    checkInitialParticles(file, particles_);
+    if (!std::isfinite(data.time) || data.time > control_.endTime) {
+        throw InputError(file.string(), 0, "TimeValue",
+                         fmt::format("the initial particles are at t = {:g}, {} endTime {:g} of system/controlDict: "
+                                     "the run would take no step; raise endTime or start from earlier particles",
+                                     data.time, std::isfinite(data.time) ? "after" : "not before", control_.endTime));
     }
     time_ = data.time;
     // A first guess of h where the file has none: η times the local spacing (m/ρ)^(1/D).
@@ -413,8 +465,8 @@ void Simulation::writeOutput() {
 }
 
 std::string Simulation::pipeline() const {
-    std::string s = fmt::format("Case {} ({}D, {} particles, {} threads)\n", case_.name(), dim_, particles_.size(),
-                                omp_get_max_threads());
+    std::string s = fmt::format("Case {} ({}D, {} particles, {})\n", case_.name(), dim_, particles_.size(),
+                                threadCountText(omp_get_max_threads()));
     s += fmt::format("  formulation  {}\n", formulation_->describe());
     s += fmt::format("  kernel       {} (H/h = {:.6f}), eta = {:g}\n", kernel_->name(), kernel_->supportRatio(dim_),
                      hSettings_.eta);

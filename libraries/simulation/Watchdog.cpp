@@ -122,13 +122,15 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
     const std::size_t n = p.size();
     // Every field must be finite: evolved variables (u, V, Y), their rates, accelerations, the
     // state (ρ, P, c) and the formulation's scratch alike. A NaN anywhere spreads within a step.
+    // The names are kept by value: fieldNames() returns a temporary list, and pointers into it
+    // dangled by the time a report named the field (a zero mass printed std::bad_alloc).
     std::vector<const double*> columns;
-    std::vector<const std::string*> columnField;
+    std::vector<std::string> columnField;
     for (const auto& name : p.fieldNames()) {
         const Field& f = p.field(name);
         for (int k = 0; k < (f.vector ? p.dim() : 1); ++k) {
             columns.push_back(f.data[k].data());
-            columnField.push_back(&name);
+            columnField.push_back(name);
         }
     }
     const double* rho = p.scalar(field::density);
@@ -161,7 +163,7 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
     for (std::size_t col = 0; col < nColumns && bad == none; ++col) {
         if (firstBad[col] != none) {
             bad = firstBad[col];
-            why = fmt::format("a non-finite value (NaN or Inf) in {}", *columnField[col]);
+            why = fmt::format("a non-finite value (NaN or Inf) in {}", columnField[col]);
         }
     }
     // Then values no physical state has.

@@ -1,7 +1,7 @@
 # Whole-case tests: tutorials run in-process at test resolution, checked against exact solutions.
 shizuku_test(test_cases SOURCES SodTest.cpp CaseErrorsTest.cpp EffectsTest.cpp RestartTest.cpp HeatingCoolingTest.cpp
-  ThreadDeterminismTest.cpp ViscositySwitchTest.cpp SquareTest.cpp IndividualTimeStepsTest.cpp
-  LIBS Shizuku::simulation Shizuku::init Shizuku::exact LABELS case)
+  ThreadDeterminismTest.cpp ViscositySwitchTest.cpp SquareTest.cpp IndividualTimeStepsTest.cpp HostileInputTest.cpp
+  LIBS Shizuku::simulation Shizuku::init Shizuku::exact sphStudyDict LABELS case)
 
 # The installed binaries: every built-in model is visible (the --as-needed linker trap), and the
 # Sod tutorial runs from its Allrun script.
@@ -21,3 +21,9 @@ set_tests_properties(tutorial_sod_allrun PROPERTIES LABELS "case;tutorial" FIXTU
 add_test(NAME study_sod_two_points
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_study.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/study)
 set_tests_properties(study_sod_two_points PROPERTIES LABELS "case" PASS_REGULAR_EXPRESSION "study ok")
+
+# sphSolve's -threads and OMP_NUM_THREADS: outside 1..limit refused (100000 crashed libgomp, 0 and
+# -3 were accepted), more than the cores warned about, the header says "1 thread".
+add_test(NAME sphSolve_threads_option
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_threads.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/threads)
+set_tests_properties(sphSolve_threads_option PROPERTIES LABELS "case" PASS_REGULAR_EXPRESSION "threads ok")

@@ -9,8 +9,7 @@
 // or the project's InputError comes out. Anything else (another exception, a crash, a sanitizer
 // report, a hang) is a bug.
 #include "core/Error.hpp"
-#include "core/FieldNames.hpp"
-#include "io/VtpWriter.hpp"
+#include "FuzzParticles.hpp"
 #include "simulation/Case.hpp"
 #include "simulation/Simulation.hpp"
 
@@ -32,27 +31,6 @@ namespace {
 
 fs::path caseDir;
 const char* files[] = {"system/controlDict", "system/sphSchemes", "constant/materials", "constant/physics"};
-
-// Eight particles of material 0 on a unit cube's corners: valid in 1, 2 and 3 dimensions (the
-// reader keeps the first `dimension` coordinates).
-void writeParticles(const fs::path& file) {
-    Particles p(3);
-    p.addScalar(field::mass, true);
-    p.addScalar(field::internalEnergy, true);
-    p.addScalar(field::density, true);
-    p.addVector(field::velocity, true);
-    p.addVector(field::position, false);
-    p.resize(8);
-    for (std::size_t i = 0; i < 8; ++i) {
-        p.ids()[i] = static_cast<std::int64_t>(i);
-        p.materials()[i] = 0;
-        for (int k = 0; k < 3; ++k) p.component(field::position, k)[i] = (i >> k) & 1 ? 0.75 : 0.25;
-        p.scalar(field::mass)[i] = 0.125;
-        p.scalar(field::internalEnergy)[i] = 1.0;
-        p.scalar(field::density)[i] = 1.0;
-    }
-    writeVtp(file, p, 0.0);
-}
 
 std::vector<std::string> splitSections(const std::string& text) {
     std::vector<std::string> out(1);
@@ -83,7 +61,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     fs::create_directories(caseDir / "system");
     fs::create_directories(caseDir / "constant");
     fs::create_directories(caseDir / "0");
-    writeParticles(caseDir / "0/particles.vtp");
+    writeFuzzParticles(caseDir / "0/particles.vtp");
     return 0;
 }
 

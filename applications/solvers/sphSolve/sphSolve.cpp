@@ -5,6 +5,7 @@
 #include "core/Log.hpp"
 #include "core/Plugins.hpp"
 #include "core/Registry.hpp"
+#include "core/Threads.hpp"
 #include "exact/ExactRegistry.hpp"
 #include "init/Shape.hpp"
 #include "simulation/Simulation.hpp"
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
     app.add_flag("--validate", validate, "read and check the whole case, build every model, do not run");
     app.add_flag("-l,--list", list, "list every registered model by family");
     app.add_option("--help-model", help, "parameters of one model: -help FAMILY NAME")->expected(0, 2);
-    app.add_option("-t,--threads", threads, "OpenMP threads (overrides controlDict)");
+    app.add_option("-t,--threads", threads, fmt::format("OpenMP threads, 1 to {} (overrides controlDict)", maxThreads));
     app.add_option("--lib", libs, "load a plugin library before listing/help (like controlDict libs)");
     auto args = openFoamStyleArgs(argc, argv, {"case", "validate", "list", "threads", "lib"});
     // `-help` alone is CLI11's help; `-help FAMILY NAME` asks for a model's parameters.
@@ -89,10 +90,17 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (app.count("--help-model")) return helpModel(help);
-        if (threads > 0) omp_set_num_threads(threads);
+        const bool threadsGiven = app.count("--threads") > 0;
+        if (threadsGiven) {
+            if (std::string why = threadCountProblem(threads); !why.empty()) {
+                throw InputError("command line", 0, "-threads", why);
+            }
+            if (std::string w = oversubscriptionWarning(threads); !w.empty()) spdlog::warn("-threads: {}", w);
+            omp_set_num_threads(threads);
+        }
         Case c(caseDir);
         Simulation sim(c);
-        if (threads > 0) omp_set_num_threads(threads);
+        if (threadsGiven) omp_set_num_threads(threads); // over controlDict's threads
         if (validate) {
             fmt::print("{}", sim.pipeline());
             fmt::print("Case {} is valid.\n", c.name());

@@ -18,6 +18,7 @@
 // Writes study.csv and study.md (one row per point) in the study directory.
 #include "../../common/ApplicationMain.hpp"
 #include "CaseEdit.hpp"
+#include "StudyDict.hpp"
 #include "core/Dictionary.hpp"
 
 #include <fmt/format.h>
@@ -42,14 +43,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct AxisValue {
-    std::string label;
-    std::vector<std::pair<std::string, std::string>> edits;
-};
-struct Axis {
-    std::string name;
-    std::vector<AxisValue> values;
-};
 struct Point {
     std::vector<const AxisValue*> choice;
     std::string name() const {
@@ -155,26 +148,14 @@ int main(int argc, char** argv) {
     return runReportingErrors([&] {
         fs::path dir = fs::absolute(studyDir);
         Dictionary d = Dictionary::fromFile(dir / "system/studyDict");
-        fs::path base = (dir / d.get<std::string>("case")).lexically_normal();
+        const StudyDict study = readStudyDict(d);
+        fs::path base = (dir / study.caseDir).lexically_normal();
         if (!fs::exists(base / "system/controlDict")) {
             throw d.error("case", fmt::format("'{}' is not a case directory", base.string()));
         }
-        std::string field = d.sub("error").get<std::string>("field");
-        int threads = static_cast<int>(d.get<long>("threads", 1));
-        int parallel = static_cast<int>(d.get<long>("parallel", std::max(1u, std::thread::hardware_concurrency() / std::max(threads, 1))));
-        std::vector<Axis> axes;
-        for (const auto& a : d.list("axes")) {
-            Axis axis{a.get<std::string>("name"), {}};
-            for (const auto& v : a.list("values")) {
-                AxisValue value{v.get<std::string>("label"), {}};
-                Dictionary set = v.sub("set");
-                for (const auto& key : set.keys()) value.edits.push_back({key, set.get<std::string>(key)});
-                axis.values.push_back(value);
-            }
-            if (axis.values.empty()) throw a.error("values", "an axis needs at least one value");
-            axes.push_back(axis);
-        }
-        d.requireAllRead();
+        const std::string& field = study.field;
+        const int threads = study.threads, parallel = study.parallel;
+        const std::vector<Axis>& axes = study.axes;
         std::vector<Point> points{{}};
         for (const auto& axis : axes) {
             std::vector<Point> next;

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Builds the whole tree with AddressSanitizer and UndefinedBehaviorSanitizer in its own build
+# directory and runs the test suite there:
+#     etc/runSanitizers.sh [ctest arguments...]     e.g. etc/runSanitizers.sh -L unit
+# Environment: BUILD (default build-asan), JOBS (ninja -j, default 2), SANITIZE (default
+# address,undefined). The ParaView and plugin-install tests need pvpython and an install; they run
+# here too when those are present, and fail for the same reasons as in the normal build when not.
+# Leak checking is on (ASan's default). OpenMP's runtime (libgomp) is not instrumented: ASan
+# reports nothing inside it, and TSan would report its own barriers, so TSan is not offered.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${BUILD:-$root/build-asan}
+jobs=${JOBS:-2}
+sanitize=${SANITIZE:-address,undefined}
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHIZUKU_NATIVE=OFF \
+    -DSHIZUKU_SANITIZE="$sanitize" "${launcher[@]}"
+fi
+ninja -C "$build" -j"$jobs"
+# halt_on_error: the first report fails the test; the suppressions are none (every report is a bug).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+# Sanitized code runs 2-5 times slower: a longer per-test limit than the normal suite's.
+ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 2700 "$@"

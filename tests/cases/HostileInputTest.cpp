@@ -1,0 +1,354 @@
+// Hostile input: each reproducer of a crash, a hang or silently wrong data on input values is
+// refused with a message naming the file, the line and the key, and what would be valid. Named
+// after the bug each one covered.
+#include "CaseFixture.hpp"
+
+#include "../../applications/utilities/sphStudy/StudyDict.hpp"
+#include "core/Dictionary.hpp"
+#include "core/FieldNames.hpp"
+#include "core/Threads.hpp"
+#include "io/VtpReader.hpp"
+
+#include <fmt/format.h>
+
+#include <functional>
+#include <limits>
+#include <random>
+
+namespace shizuku::testing {
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// The Sod case with one edit; the InputError's message ("" if none was thrown).
+std::string errorOf(const std::string& file, const std::string& from, const std::string& to) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.replace(file, from, to);
+    return inputErrorOf(c);
+}
+
+std::string controlDictError(const std::string& extra) {
+    return errorOf("system/controlDict", "progressInterval: 2", "progressInterval: 2\n" + extra);
+}
+
+// The Sod case with its initial particles changed by `edit` (after sphInit) and written at `time`.
+std::string particlesError(const std::function<void(Particles&)>& edit, double time = 0.0) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    Case cs(c.dir());
+    Materials materials = Materials::fromDictionary(cs.materials());
+    Particles p = generateParticles(cs.initDict(), 1, materials);
+    edit(p);
+    fs::create_directories(c.dir() / "0");
+    writeVtp(c.dir() / "0/particles.vtp", p, time);
+    return inputErrorOf(c, false);
+}
+
+std::string dictionaryError(const std::string& text) {
+    try {
+        Dictionary::fromString(text, "system/controlDict");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// ---- crashes ------------------------------------------------------------------------------
+
+TEST(HostileInput, WriteIntervalHalfWithTimeStepControlWasADivisionByZero) {
+    std::string m = errorOf("system/controlDict", "writeControl: runTime\nwriteInterval: 0.05",
+                            "writeControl: timeStep\nwriteInterval: 0.5");
+    EXPECT_TRUE(contains(m, "system/controlDict:4: 'writeInterval'")) << m;
+    EXPECT_TRUE(contains(m, "whole number of steps, at least 1")) << m;
+    // A whole step count is valid.
+    EXPECT_EQ(errorOf("system/controlDict", "writeControl: runTime\nwriteInterval: 0.05",
+                      "writeControl: timeStep\nwriteInterval: 20"),
+              "");
+}
+
+TEST(HostileInput, HundredThousandThreadsInControlDictCrashedLibgomp) {
+    std::string m = controlDictError("threads: 100000");
+    EXPECT_TRUE(contains(m, "system/controlDict:6: 'threads'")) << m;
+    EXPECT_TRUE(contains(m, fmt::format("<= {}", maxThreads))) << m;
+}
+
+TEST(HostileInput, ThreadCountsOutsideOneToTheLimitAreRefused) {
+    EXPECT_NE(threadCountProblem(0), "");
+    EXPECT_NE(threadCountProblem(-3), "");
+    EXPECT_NE(threadCountProblem(maxThreads + 1), "");
+    EXPECT_TRUE(contains(threadCountProblem(100000), fmt::format("at most {}", maxThreads)));
+    EXPECT_EQ(threadCountProblem(1), "");
+    EXPECT_EQ(threadCountProblem(maxThreads), "");
+    EXPECT_EQ(threadCountText(1), "1 thread");
+    EXPECT_EQ(threadCountText(2), "2 threads");
+}
+
+TEST(HostileInput, RunHeaderSaysOneThreadNotOneThreads) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.replace("system/controlDict", "progressInterval: 2", "progressInterval: 2\nthreads: 1");
+    c.initialise();
+    Case cs(c.dir());
+    Simulation sim(cs);
+    EXPECT_TRUE(contains(sim.pipeline(), "particles, 1 thread)")) << sim.pipeline();
+}
+
+// An extra `<DataArray type="String">` among the point data crashed VTK 9.1's reader.
+TEST(HostileInput, StringDataArrayInInitialParticlesCrashedVtk) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    std::string text = c.read("0/particles.vtp");
+    const std::size_t at = text.find("<PointData");
+    ASSERT_NE(at, std::string::npos);
+    text.insert(text.find('>', at) + 1, "\n<DataArray type=\"String\" Name=\"Label\" format=\"ascii\">a b</DataArray>");
+    c.write("0/particles.vtp", text);
+    std::string m = inputErrorOf(c, false);
+    EXPECT_TRUE(contains(m, "0/particles.vtp:")) << m;
+    EXPECT_TRUE(contains(m, "array 'Label' in <PointData> has type 'String'")) << m;
+    EXPECT_TRUE(contains(m, "Float64")) << m;
+}
+
+TEST(HostileInput, StringArrayElementAndOddComponentsAreRefusedBeforeVtk) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    const std::string valid = c.read("0/particles.vtp");
+    auto errorWith = [&](const std::string& after, const std::string& insert) {
+        std::string text = valid;
+        const std::size_t at = text.find(after);
+        EXPECT_NE(at, std::string::npos) << after;
+        text.insert(text.find('>', at) + 1, insert);
+        c.write("0/particles.vtp", text);
+        try {
+            readVtp(c.dir() / "0/particles.vtp", 1);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    std::string m = errorWith("<FieldData", "<Array type=\"String\" Name=\"Note\" NumberOfTuples=\"1\" format=\"ascii\">x</Array>");
+    EXPECT_TRUE(contains(m, "unexpected element <Array 'Note'> in <FieldData>")) << m;
+    m = errorWith("<PointData", "<DataArray type=\"Float64\" Name=\"Odd\" NumberOfComponents=\"0\" format=\"ascii\"></DataArray>");
+    EXPECT_TRUE(contains(m, "array 'Odd' in <PointData> has NumberOfComponents '0'")) << m;
+    m = errorWith("<PointData", "<DataArray type=\"Float64\" Name=\"Odd\" format=\"ascii\"");
+    EXPECT_TRUE(contains(m, "malformed .vtp file")) << m;
+}
+
+// checkParticles kept pointers into the temporary list of field names: the report of a
+// non-finite value printed std::bad_alloc (or garbage) instead of naming the field.
+TEST(HostileInput, WatchdogReportNamedAFreedFieldName) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    Case cs(c.dir());
+    Simulation sim(cs);
+    sim.initialise();
+    const std::size_t bad = sim.particles().size() / 2;
+    const std::int64_t id = sim.particles().ids()[bad];
+    sim.particles().scalar(field::internalEnergy)[bad] = std::numeric_limits<double>::quiet_NaN();
+    try {
+        sim.computeRates();
+        FAIL() << "a NaN internal energy was not reported";
+    } catch (const RunError& e) {
+        const std::string m = e.what();
+        EXPECT_TRUE(contains(m, "run became unstable at step 0, t = 0")) << m;
+        EXPECT_TRUE(contains(m, "a non-finite value (NaN or Inf) in InternalEnergy")) << m;
+        EXPECT_TRUE(contains(m, fmt::format("particle id {} ", id))) << m;
+        EXPECT_TRUE(contains(m, "Mass = ")) << m; // the particle's fields are listed
+    }
+}
+
+// ---- hangs and endless runs ---------------------------------------------------------------
+
+TEST(HostileInput, TinyCheckpointIntervalSpunForever) {
+    std::string m = controlDictError("checkpointInterval: 1e-20");
+    EXPECT_TRUE(contains(m, "system/controlDict:6: 'checkpointInterval'")) << m;
+    EXPECT_TRUE(contains(m, "at most 100000 are allowed: use 0 (none) or at least 2e-06")) << m;
+}
+
+TEST(HostileInput, TinyWriteIntervalWroteAFileEveryStep) {
+    std::string m = errorOf("system/controlDict", "writeInterval: 0.05", "writeInterval: 1e-20");
+    EXPECT_TRUE(contains(m, "system/controlDict:4: 'writeInterval'")) << m;
+    EXPECT_TRUE(contains(m, "at least 2e-06")) << m;
+}
+
+TEST(HostileInput, InfiniteEndTimeRanForever) {
+    std::string m = errorOf("system/controlDict", "endTime: 0.2", "endTime: .inf");
+    EXPECT_TRUE(contains(m, "system/controlDict:2: 'endTime'")) << m;
+    EXPECT_TRUE(contains(m, "not a finite number")) << m;
+}
+
+TEST(HostileInput, InfiniteGammaPassedTheRangeCheck) {
+    std::string m = errorOf("constant/materials", "gamma: 1.4", "gamma: .inf");
+    EXPECT_TRUE(contains(m, "constant/materials:2: 'gas.eos.gamma'")) << m;
+    EXPECT_TRUE(contains(m, "must be finite and > 1")) << m;
+    m = errorOf("constant/materials", "gamma: 1.4", "gamma: .nan");
+    EXPECT_TRUE(contains(m, "'gas.eos.gamma'")) << m;
+    EXPECT_TRUE(contains(m, "not a number")) << m;
+}
+
+TEST(HostileInput, TinyCflRanWithAnEtaNeverReached) {
+    std::string m = errorOf("system/sphSchemes", "cfl: 0.3", "cfl: 1e-300");
+    EXPECT_TRUE(contains(m, "system/sphSchemes:7: 'integrator.cfl'")) << m;
+    EXPECT_TRUE(contains(m, ">= 0.001 and <= 1")) << m;
+    m = errorOf("system/sphSchemes", "cfl: 0.3", "cfl: 0.3, maxDeltaT: 1e-300");
+    EXPECT_TRUE(contains(m, "'integrator.maxDeltaT'")) << m;
+    EXPECT_TRUE(contains(m, "use 0 (no cap) or at least 2e-10")) << m;
+}
+
+// Nine levels of nine aliases each: 9^9 nodes for anyone who walks the parsed file.
+std::string aliasBomb(bool maps) {
+    std::string text = "l0: &l0 x\n";
+    for (int level = 1; level <= 9; ++level) {
+        std::string items;
+        for (int k = 0; k < 9; ++k) {
+            items += maps ? fmt::format("{}k{}: *l{}", k ? ", " : "", k, level - 1)
+                          : fmt::format("{}*l{}", k ? ", " : "", level - 1);
+        }
+        text += fmt::format("l{}: &l{} {}{}{}\n", level, level, maps ? "{" : "[", items, maps ? "}" : "]");
+    }
+    return text;
+}
+
+TEST(HostileInput, YamlAliasBombTookExponentialTime) {
+    for (bool maps : {false, true}) {
+        std::string m = dictionaryError(aliasBomb(maps));
+        EXPECT_TRUE(contains(m, "system/controlDict:")) << m;
+        EXPECT_TRUE(contains(m, "more than 100000 entries once aliases (*name) are expanded")) << m;
+    }
+    // In a case, `libs: *l9` alike.
+    std::string m = controlDictError(aliasBomb(false) + "libs: *l9\n");
+    EXPECT_TRUE(contains(m, "aliases")) << m;
+    // Aliases within the budget still work.
+    Dictionary d = Dictionary::fromString("a: &x 3\nb: *x\n", "f");
+    EXPECT_EQ(d.get<double>("b"), 3);
+}
+
+TEST(HostileInput, DeepYamlNestingIsRefused) {
+    std::string text = "a: " + std::string(200, '[') + std::string(200, ']') + "\n";
+    std::string m = dictionaryError(text);
+    EXPECT_TRUE(contains(m, "system/controlDict:1")) << m;
+    EXPECT_TRUE(contains(m, "levels deep")) << m;
+}
+
+TEST(HostileInput, SecondYamlDocumentWasIgnored) {
+    std::string m = controlDictError("---\nendTime: 5\n");
+    EXPECT_TRUE(contains(m, "system/controlDict:7")) << m;
+    EXPECT_TRUE(contains(m, "a second YAML document")) << m;
+}
+
+TEST(HostileInput, ComplexKeyWasIgnored) {
+    std::string m = controlDictError("? [endTime, writeInterval]\n: 1\n");
+    EXPECT_TRUE(contains(m, "system/controlDict:6")) << m;
+    EXPECT_TRUE(contains(m, "a key must be a plain word, not a list or a dictionary")) << m;
+}
+
+// A 10 MB value was echoed into a 10 MB message. Files over 1 MiB are refused before they are
+// parsed (yaml-cpp takes seconds over 10 MB); a long value within that is shortened when echoed.
+TEST(HostileInput, TenMegabyteValueWasEchoedIntoTheMessage) {
+    std::string m = errorOf("system/controlDict", "endTime: 0.2", "endTime: " + std::string(10 << 20, 'x'));
+    EXPECT_TRUE(contains(m, "system/controlDict: 10485")) << m.substr(0, 300);
+    EXPECT_TRUE(contains(m, "bytes: a dictionary file may hold at most 1048576 (1 MiB)")) << m.substr(0, 300);
+    const std::string huge(500000, 'x');
+    m = errorOf("system/controlDict", "endTime: 0.2", "endTime: " + huge);
+    EXPECT_TRUE(contains(m, "system/controlDict:2: 'endTime': expected a real number, got 'xxx")) << m.substr(0, 300);
+    EXPECT_TRUE(contains(m, fmt::format("({} characters in all)", huge.size()))) << m.substr(0, 300);
+    EXPECT_LE(m.size(), InputError::maxMessageLength);
+    m = errorOf("system/sphSchemes", "cubicSpline", huge);
+    EXPECT_TRUE(contains(m, "unknown kernel type 'xxx")) << m.substr(0, 300);
+    EXPECT_LE(m.size(), InputError::maxMessageLength);
+}
+
+// ---- silently wrong data ------------------------------------------------------------------
+
+TEST(HostileInput, InfiniteDomainRanNonPeriodic) {
+    std::string m = errorOf("system/sphSchemes", "min: [-1], max: [1]", "min: [-.inf], max: [1]");
+    EXPECT_TRUE(contains(m, "system/sphSchemes:8: 'domain.min'")) << m;
+    EXPECT_TRUE(contains(m, "must be a finite box")) << m;
+    m = errorOf("system/sphSchemes", "min: [-1], max: [1]", "min: [-1.7e308], max: [1.7e308]");
+    EXPECT_TRUE(contains(m, "'domain.max'")) << m;
+    EXPECT_TRUE(contains(m, "overflows")) << m;
+}
+
+TEST(HostileInput, PeriodicListOfTheWrongLengthIsRefused) {
+    std::string m = errorOf("system/sphSchemes", "periodic: [true]", "periodic: [true, true]");
+    EXPECT_TRUE(contains(m, "system/sphSchemes:8: 'domain.periodic'")) << m;
+    EXPECT_TRUE(contains(m, "expected 1 entries (one per dimension), got 2")) << m;
+}
+
+TEST(HostileInput, InitialTimeAfterEndTimeRanNoStepAndExitedZero) {
+    std::string m = particlesError([](Particles&) {}, 1.0);
+    EXPECT_TRUE(contains(m, "0/particles.vtp: 'TimeValue'")) << m;
+    EXPECT_TRUE(contains(m, "t = 1, after endTime 0.2")) << m;
+    EXPECT_EQ(particlesError([](Particles&) {}, 0.1), ""); // before endTime: a continued run
+}
+
+TEST(HostileInput, BadInitialParticleValuesEndedInMisleadingMessages) {
+    auto at = [](const char* name, std::size_t i, double v) {
+        return [=](Particles& p) { p.field(name).data[0][i] = v; };
+    };
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    struct Expect {
+        std::function<void(Particles&)> edit;
+        const char* text;
+    };
+    for (const Expect& e : {Expect{at(field::position, 5, nan), "'Position': particle id 5 (index 5): Position[0] = nan"},
+                            Expect{at(field::mass, 7, inf), "'Mass': particle id 7 (index 7): Mass = inf is not a finite number"},
+                            Expect{at(field::mass, 3, 0.0), "'Mass': particle id 3 (index 3): Mass = 0: every particle needs a positive mass"},
+                            Expect{at(field::mass, 4, -1.0), "'Mass': particle id 4 (index 4): Mass = -1"},
+                            Expect{at(field::internalEnergy, 2, -1.0), "'InternalEnergy': particle id 2 (index 2)"},
+                            Expect{[](Particles& p) { p.resize(0); }, "0/particles.vtp: holds no particles"}}) {
+        std::string m = particlesError(e.edit);
+        EXPECT_TRUE(contains(m, "0/particles.vtp")) << m;
+        EXPECT_TRUE(contains(m, e.text)) << m << "\nexpected: " << e.text;
+    }
+}
+
+// A full disk gave a VTK pipeline dump without the reason. /dev/full stands for the full disk:
+// the writer's temporary file is made a link to it.
+TEST(HostileInput, FullDiskGaveAPipelineDumpWithoutTheReason) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    const fs::path file = c.dir() / "out.vtp";
+    fs::create_symlink("/dev/full", c.dir() / "out.vtp.tmp");
+    Particles p(1);
+    p.addScalar(field::mass, true);
+    p.resize(100000); // random values (zlib cannot shrink them) fill more than the stream's buffer
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> uniform(0, 1);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.scalar(field::mass)[i] = uniform(random);
+        p.component(field::position, 0)[i] = uniform(random);
+    }
+    try {
+        writeVtp(file, p, 0.0);
+        FAIL() << "writing to a full disk succeeded";
+    } catch (const std::runtime_error& e) {
+        const std::string m = e.what();
+        EXPECT_TRUE(contains(m, "cannot write '" + file.string() + "'")) << m;
+        EXPECT_TRUE(contains(m, "No space left on device")) << m;
+        EXPECT_LT(m.size(), 600u) << m;
+    }
+}
+
+// ---- sphStudy's studyDict -----------------------------------------------------------------
+
+std::string studyError(const std::string& text) {
+    try {
+        readStudyDict(Dictionary::fromString(text, "system/studyDict"));
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(HostileInput, StudyThreadsAndParallelAreBounded) {
+    const std::string axes = "axes:\n  - name: k\n    values:\n      - {label: a, set: {\"system/sphSchemes:kernel.type\": cubicSpline}}\n";
+    const std::string head = "case: c\nerror: {field: Density}\n";
+    EXPECT_EQ(studyError(head + "threads: 1\nparallel: 2\n" + axes), "");
+    std::string m = studyError(head + "threads: 100000\n" + axes);
+    EXPECT_TRUE(contains(m, "system/studyDict:3: 'threads'")) << m;
+    EXPECT_TRUE(contains(m, fmt::format("at most {}", maxThreads))) << m;
+    m = studyError(head + "threads: 1\nparallel: 0\n" + axes);
+    EXPECT_TRUE(contains(m, "system/studyDict:4: 'parallel'")) << m;
+    m = studyError(head + aliasBomb(false) + axes);
+    EXPECT_TRUE(contains(m, "aliases")) << m;
+}
+
+} // namespace
+} // namespace shizuku::testing
