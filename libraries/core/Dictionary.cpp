@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -68,6 +69,12 @@ private:
     std::size_t nodes_ = 0;
 };
 } // namespace
+
+void requireFinite(const Dictionary& d, const std::string& key, double v, const std::string& text) {
+    if (std::isfinite(v)) return;
+    throw d.error(key, fmt::format("expected a finite real number, got '{}' ({})", abbreviated(text),
+                                   std::isnan(v) ? "not a number" : "infinite"));
+}
 
 Dictionary Dictionary::fromFile(const std::filesystem::path& file) {
     std::error_code ec;

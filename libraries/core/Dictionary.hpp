@@ -5,7 +5,8 @@
 // A file is refused, naming the line, when it is larger than 1 MiB, holds more than one YAML document, a key that is
 // not a plain word (a list or map as key), a key twice in one map, nesting deeper than 64 levels,
 // or more than 100 000 nodes once aliases are expanded (an alias bomb). Values echoed into a
-// message are shortened (abbreviated(), core/Error.hpp).
+// message are shortened (abbreviated(), core/Error.hpp). A real number (or a list of them) must
+// be finite: .inf and .nan are refused at their key.
 #include "core/Error.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -106,18 +107,29 @@ template <> struct TypeName<std::vector<bool>> {
 };
 } // namespace detail
 
+// Every real number a file gives must be finite: `.inf` passes every one-sided range check (an
+// endless `endTime: .inf`, an infinite domain), `.nan` fails every comparison silently.
+void requireFinite(const Dictionary& d, const std::string& key, double v, const std::string& text);
+
 template <class T> T Dictionary::convert(const std::string& key, const YAML::Node& n) const {
+    T value;
     try {
         if constexpr (std::is_same_v<T, std::string>) {
             if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
         }
-        return n.as<T>();
+        value = n.as<T>();
     } catch (const YAML::Exception&) {
         std::string shown = n.IsScalar() ? "'" + abbreviated(n.Scalar()) + "'"
                             : n.IsNull()   ? std::string("an empty value")
                                            : std::string("a nested entry");
         throw error(key, std::string("expected ") + detail::TypeName<T>::value + ", got " + shown);
     }
+    if constexpr (std::is_same_v<T, double>) {
+        requireFinite(*this, key, value, n.Scalar());
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+        for (std::size_t i = 0; i < value.size(); ++i) requireFinite(*this, key, value[i], n[i].Scalar());
+    }
+    return value;
 }
 
 template <class T> T Dictionary::get(const std::string& key) const {

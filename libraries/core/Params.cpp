@@ -167,13 +167,8 @@ const ParamSpec& Params::spec(const std::string& name) const {
 
 namespace {
 void checkRange(const Dictionary& d, const ParamSpec& s, double v, const std::string& owner) {
-    // A value the file gives must be a finite number: .inf passes every one-sided range check
-    // and makes an endless run (endTime) or an inf in every state (gamma). Only a declared
-    // default may be infinite (a floor that is off by default, say).
-    if (std::isinf(v) && d.has(s.name)) {
-        throw d.error(s.name, fmt::format("value {} is not a finite number for {}: must be finite{}", v, owner,
-                                          s.rangeText().empty() ? "" : " and " + s.rangeText()));
-    }
+    // A value the file gives is finite (Dictionary refuses .inf and .nan); NaN here is a default
+    // that means "unset", read where the model needs it given.
     if (std::isnan(v)) {
         throw d.error(s.name, fmt::format("value is not a number (nan) for {}{}", owner,
                                           s.rangeText().empty() ? "" : ": must be " + s.rangeText()));

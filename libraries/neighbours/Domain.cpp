@@ -3,7 +3,6 @@
 #include "core/FieldNames.hpp"
 
 #include <cmath>
-#include <utility>
 #include <fmt/format.h>
 
 namespace shizuku {
@@ -24,13 +23,8 @@ Domain Domain::fromDictionary(const Dictionary& dict, int dim) {
     checkSize(per.size(), "periodic");
     for (int k = 0; k < dim; ++k) {
         // An infinite box has no periodic length (fmod by inf leaves every particle where it is:
-        // `periodic: [true]` silently ran non-periodic) and no cell grid.
-        for (const auto& [key, v] : {std::pair{"min", lo[k]}, std::pair{"max", hi[k]}}) {
-            if (!std::isfinite(v)) {
-                throw dict.error(key, fmt::format("{}[{}] = {:g} is not a finite number: the domain must be a finite box",
-                                                  key, k, v));
-            }
-        }
+        // `periodic: [true]` silently ran non-periodic) and no cell grid. The bounds are finite
+        // (Dictionary refuses .inf); their difference must be too.
         if (!std::isfinite(hi[k] - lo[k])) {
             throw dict.error("max", fmt::format("max[{}] - min[{}] = {:g} - {:g} overflows: the domain must be a finite box",
                                                 k, k, hi[k], lo[k]));

@@ -132,25 +132,36 @@ TEST(HostileInput, StringArrayElementAndOddComponentsAreRefusedBeforeVtk) {
 }
 
 // checkParticles kept pointers into the temporary list of field names: the report of a
-// non-finite value printed std::bad_alloc (or garbage) instead of naming the field.
+// non-finite value printed std::bad_alloc (or garbage) instead of naming the field. A zero mass
+// (refused in the initial particles, so set here after the start) and a NaN internal energy
+// must each give the instability report: step, time, particle id, the field and its values.
 TEST(HostileInput, WatchdogReportNamedAFreedFieldName) {
-    CaseCopy c(tutorial("shockTube/sod"), "sod");
-    c.initialise();
-    Case cs(c.dir());
-    Simulation sim(cs);
-    sim.initialise();
-    const std::size_t bad = sim.particles().size() / 2;
-    const std::int64_t id = sim.particles().ids()[bad];
-    sim.particles().scalar(field::internalEnergy)[bad] = std::numeric_limits<double>::quiet_NaN();
-    try {
-        sim.computeRates();
-        FAIL() << "a NaN internal energy was not reported";
-    } catch (const RunError& e) {
-        const std::string m = e.what();
-        EXPECT_TRUE(contains(m, "run became unstable at step 0, t = 0")) << m;
-        EXPECT_TRUE(contains(m, "a non-finite value (NaN or Inf) in InternalEnergy")) << m;
-        EXPECT_TRUE(contains(m, fmt::format("particle id {} ", id))) << m;
-        EXPECT_TRUE(contains(m, "Mass = ")) << m; // the particle's fields are listed
+    struct Damage {
+        const char* field;
+        double value;
+        const char* reported; // the field the report names
+    };
+    for (const Damage& d : {Damage{field::internalEnergy, std::numeric_limits<double>::quiet_NaN(), "InternalEnergy"},
+                            Damage{field::mass, 0.0, nullptr}}) {
+        CaseCopy c(tutorial("shockTube/sod"), "sod");
+        c.initialise();
+        Case cs(c.dir());
+        Simulation sim(cs);
+        sim.initialise();
+        const std::size_t bad = sim.particles().size() / 2;
+        const std::int64_t id = sim.particles().ids()[bad];
+        sim.particles().scalar(d.field)[bad] = d.value;
+        try {
+            for (int step = 0; step < 3; ++step) sim.step(1.0);
+            ADD_FAILURE() << d.field << " = " << d.value << " was not reported";
+        } catch (const RunError& e) {
+            const std::string m = e.what();
+            EXPECT_TRUE(contains(m, "run became unstable at step ")) << m;
+            EXPECT_TRUE(contains(m, ", t = ")) << m;
+            if (d.reported) EXPECT_TRUE(contains(m, fmt::format("a non-finite value (NaN or Inf) in {}", d.reported))) << m;
+            EXPECT_TRUE(contains(m, fmt::format("particle id {} ", id))) << m;
+            EXPECT_TRUE(contains(m, "\n    Mass = ")) << m; // the particle's fields are listed
+        }
     }
 }
 
@@ -170,17 +181,18 @@ TEST(HostileInput, TinyWriteIntervalWroteAFileEveryStep) {
 
 TEST(HostileInput, InfiniteEndTimeRanForever) {
     std::string m = errorOf("system/controlDict", "endTime: 0.2", "endTime: .inf");
-    EXPECT_TRUE(contains(m, "system/controlDict:2: 'endTime'")) << m;
-    EXPECT_TRUE(contains(m, "not a finite number")) << m;
+    EXPECT_TRUE(contains(m, "system/controlDict:2: 'endTime': expected a finite real number, got '.inf'")) << m;
 }
 
 TEST(HostileInput, InfiniteGammaPassedTheRangeCheck) {
     std::string m = errorOf("constant/materials", "gamma: 1.4", "gamma: .inf");
-    EXPECT_TRUE(contains(m, "constant/materials:2: 'gas.eos.gamma'")) << m;
-    EXPECT_TRUE(contains(m, "must be finite and > 1")) << m;
+    EXPECT_TRUE(contains(m, "constant/materials:2: 'gas.eos.gamma': expected a finite real number, got '.inf' (infinite)"))
+        << m;
     m = errorOf("constant/materials", "gamma: 1.4", "gamma: .nan");
-    EXPECT_TRUE(contains(m, "'gas.eos.gamma'")) << m;
-    EXPECT_TRUE(contains(m, "not a number")) << m;
+    EXPECT_TRUE(contains(m, "'gas.eos.gamma': expected a finite real number, got '.nan' (not a number)")) << m;
+    // Read outside Params alike: sphInit's particle spacing.
+    m = errorOf("system/initDict", "particleMass: 5.5555555555555556e-4", "particleMass: .inf");
+    EXPECT_TRUE(contains(m, "system/initDict:6: 'regions[0].particleMass': expected a finite real number, got '.inf'")) << m;
 }
 
 TEST(HostileInput, TinyCflRanWithAnEtaNeverReached) {
@@ -259,8 +271,7 @@ TEST(HostileInput, TenMegabyteValueWasEchoedIntoTheMessage) {
 
 TEST(HostileInput, InfiniteDomainRanNonPeriodic) {
     std::string m = errorOf("system/sphSchemes", "min: [-1], max: [1]", "min: [-.inf], max: [1]");
-    EXPECT_TRUE(contains(m, "system/sphSchemes:8: 'domain.min'")) << m;
-    EXPECT_TRUE(contains(m, "must be a finite box")) << m;
+    EXPECT_TRUE(contains(m, "system/sphSchemes:8: 'domain.min': expected a finite real number, got '-.inf'")) << m;
     m = errorOf("system/sphSchemes", "min: [-1], max: [1]", "min: [-1.7e308], max: [1.7e308]");
     EXPECT_TRUE(contains(m, "'domain.max'")) << m;
     EXPECT_TRUE(contains(m, "overflows")) << m;
