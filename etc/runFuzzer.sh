@@ -54,6 +54,7 @@ for target in $targets; do
   mkdir -p "$build/corpus/$target" "$build/crashes/$target"
   start=$(date +%s)
   set +e
+  LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}" \
   SHIZUKU_FUZZ_SEEDS="$build/seeds/$target" ./bin/$target -max_total_time="$seconds" -timeout=120 -rss_limit_mb=2048 \
     -dict="$root/tests/fuzz/${dict[$target]}" -artifact_prefix="$build/crashes/$target/" -print_final_stats=1 \
     "$build/corpus/$target" "$build/seeds/$target"

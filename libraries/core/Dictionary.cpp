@@ -18,6 +18,10 @@ std::string describeYamlError(const YAML::Exception& e) { return e.msg; }
 // (the largest dictionaries of the tutorials have a few hundred nodes).
 constexpr std::size_t maxNodes = 100000;
 constexpr int maxDepth = 64;
+// Case dictionaries are a few kB; yaml-cpp takes seconds over megabytes (a 10 MB value: 2.6 s).
+// The same bound holds for the text of the keys and values once aliases are expanded, so that
+// what the readers copy out of a file (sphStudy copies every edit of every axis value) stays small.
+constexpr std::uintmax_t maxFileBytes = 1 << 20;
 
 // One walk over the parsed file that refuses what a look-up would silently get wrong or what
 // would make later walks explode: a key given twice in one map (yaml-cpp keeps both and look-ups
@@ -39,6 +43,12 @@ public:
         if (depth > maxDepth) {
             throw InputError(file_, line, path, fmt::format("nested more than {} levels deep", maxDepth));
         }
+        if (n.IsScalar() && (bytes_ += n.Scalar().size()) > maxFileBytes) {
+            throw InputError(file_, line, path,
+                             fmt::format("more than {} bytes of keys and values once aliases (*name) are expanded; "
+                                         "write the entries out or use fewer aliases",
+                                         maxFileBytes));
+        }
         if (n.IsSequence()) {
             for (std::size_t i = 0; i < n.size(); ++i) walk(n[i], path + fmt::format("[{}]", i), depth + 1);
             return;
@@ -53,6 +63,7 @@ public:
                                              it->first.IsNull() ? "empty" : "a list or a dictionary"));
             }
             const std::string& key = it->first.Scalar();
+            bytes_ += key.size();
             const std::string full = path.empty() ? key : path + "." + key;
             auto [where, inserted] = seen.emplace(key, keyLine);
             if (!inserted) {
@@ -67,6 +78,7 @@ public:
 private:
     std::string file_;
     std::size_t nodes_ = 0;
+    std::uintmax_t bytes_ = 0;
 };
 } // namespace
 
@@ -86,8 +98,6 @@ Dictionary Dictionary::fromFile(const std::filesystem::path& file) {
     if (!in) {
         throw InputError(file.string(), 0, "", "cannot open file (does it exist and is it readable?)");
     }
-    // Case dictionaries are a few kB; yaml-cpp takes seconds over megabytes (a 10 MB value: 2.6 s).
-    constexpr std::uintmax_t maxFileBytes = 1 << 20;
     if (const std::uintmax_t size = std::filesystem::file_size(file, ec); !ec && size > maxFileBytes) {
         throw InputError(file.string(), 0, "",
                          fmt::format("{} bytes: a dictionary file may hold at most {} (1 MiB)", size, maxFileBytes));

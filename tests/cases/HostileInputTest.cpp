@@ -227,6 +227,12 @@ TEST(HostileInput, YamlAliasBombTookExponentialTime) {
     // In a case, `libs: *l9` alike.
     std::string m = controlDictError(aliasBomb(false) + "libs: *l9\n");
     EXPECT_TRUE(contains(m, "aliases")) << m;
+    // Few nodes but long text: twenty aliases of a 100 kB value are 2 MB once expanded.
+    std::string wide = "a: &a " + std::string(100000, 'x') + "\nb: [*a";
+    for (int k = 1; k < 20; ++k) wide += ", *a";
+    m = dictionaryError(wide + "]\n");
+    EXPECT_TRUE(contains(m, "system/controlDict:1: 'b[")) << m; // an alias has the line of its anchor
+    EXPECT_TRUE(contains(m, "more than 1048576 bytes of keys and values once aliases (*name) are expanded")) << m;
     // Aliases within the budget still work.
     Dictionary d = Dictionary::fromString("a: &x 3\nb: *x\n", "f");
     EXPECT_EQ(d.get<double>("b"), 3);
