@@ -15,6 +15,9 @@ namespace {
 // Largest expansion a compressor achieves (zlib ~1032:1, lz4 ~255:1); LZMA can exceed it, so for
 // LZMA only the compressed sizes are checked.
 constexpr std::uint64_t maxRatio = 1100;
+// VTK's writers use 32 KiB blocks; the reader allocates one block of the header's size before it
+// decompresses anything, whatever the number of blocks (0xc000000000000080 was asked for).
+constexpr std::uint64_t maxBlockSize = 256ull << 20;
 
 std::string attribute(const std::string& tag, const std::string& name) {
     const std::string key = name + "=\"";
@@ -116,6 +119,9 @@ std::string checkAppendedData(const std::filesystem::path& file) {
             return bad(fmt::format("compression header claims {} blocks, more than the file holds", n));
         }
         if (lastSize > blockSize) return bad("last block is larger than the block size");
+        if (blockSize > maxBlockSize) {
+            return bad(fmt::format("compression block size {} is over {} bytes", blockSize, maxBlockSize));
+        }
         std::uint64_t total = 0;
         const std::uint64_t sizesAt = pos + 3 * width;
         for (std::uint64_t b = 0; b < n; ++b) {

@@ -131,6 +131,23 @@ TEST(HostileInput, StringArrayElementAndOddComponentsAreRefusedBeforeVtk) {
     EXPECT_TRUE(contains(m, "malformed .vtp file")) << m;
 }
 
+// Found by vtpFuzzer: a compression header whose block size is 0xc000000000000080 made VTK's
+// reader allocate that much before decompressing (a bad_alloc, or an abort under ASan).
+TEST(HostileInput, HugeCompressionBlockSizeIsRefusedBeforeVtkAllocatesIt) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    std::string text = c.read("0/particles.vtp");
+    const std::size_t data = text.find('_', text.find("<AppendedData")) + 1; // TimeValue: offset 0
+    for (int word = 1; word <= 2; ++word) {                                   // block size, last block size
+        for (int b = 0; b < 8; ++b) text[data + 8 * word + b] = static_cast<char>(b == 0 ? 0x80 : b == 7 ? 0xc0 : 0);
+    }
+    c.write("0/particles.vtp", text);
+    std::string m = inputErrorOf(c, false);
+    EXPECT_TRUE(contains(m, "0/particles.vtp: corrupt .vtp file: array 'TimeValue': compression block size "
+                            "13835058055282163840 is over 268435456 bytes"))
+        << m;
+}
+
 // checkParticles kept pointers into the temporary list of field names: the report of a
 // non-finite value printed std::bad_alloc (or garbage) instead of naming the field. A zero mass
 // (refused in the initial particles, so set here after the start) and a NaN internal energy
