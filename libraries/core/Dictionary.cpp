@@ -1,6 +1,7 @@
 #include "core/Dictionary.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <cmath>
 #include <fstream>
@@ -80,6 +81,37 @@ private:
     std::size_t nodes_ = 0;
     std::uintmax_t bytes_ = 0;
 };
+// Records where documents start, and nothing else.
+class DocumentStarts : public YAML::EventHandler {
+public:
+    int secondLine = 0;
+    void OnDocumentStart(const YAML::Mark& mark) override {
+        if (++documents_ == 2) secondLine = mark.line + 1;
+    }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+
+private:
+    int documents_ = 0;
+};
+
+// The line of a second document in `text` (0: none): a second one (after '---') would be silently
+// ignored by YAML::Load. Not YAML::LoadAll: on some malformed input (",]!j") yaml-cpp 0.7's parser
+// reports documents without advancing, and LoadAll collects them until memory runs out. Two
+// documents are all this needs to look at.
+int secondDocumentLine(const std::string& text) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
+    return starts.secondLine;
+}
 } // namespace
 
 void requireFinite(const Dictionary& d, const std::string& key, double v, const std::string& text) {
@@ -112,14 +144,12 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& na
     auto state = std::make_shared<State>();
     state->file = name;
     try {
-        // Every document, not only the first: a second one (after '---') would be silently ignored.
-        std::vector<YAML::Node> documents = YAML::LoadAll(text);
-        if (documents.size() > 1) {
-            throw InputError(name, documents[1].Mark().line + 1, "",
-                             "a second YAML document ('---'): a dictionary file holds one; merge them or remove "
-                             "the separator");
+        state->root = YAML::Load(text);
+        if (const int line = secondDocumentLine(text)) {
+            throw InputError(name, line, "",
+                             "a second YAML document (after '---', or text the first one does not take, like a "
+                             "stray ']'): a dictionary file holds one");
         }
-        if (!documents.empty()) state->root = documents.front();
     } catch (const YAML::Exception& e) {
         throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
                          "malformed YAML: " + abbreviated(describeYamlError(e), 200));

@@ -264,7 +264,9 @@ TEST(HostileInput, DeepYamlNestingIsRefused) {
 
 TEST(HostileInput, SecondYamlDocumentWasIgnored) {
     std::string m = controlDictError("---\nendTime: 5\n");
-    EXPECT_TRUE(contains(m, "system/controlDict:7")) << m;
+    EXPECT_TRUE(contains(m, "system/controlDict:6")) << m; // the line of its '---'
+    // yaml-cpp's LoadAll never returned on this input (documents that do not advance the parser).
+    EXPECT_TRUE(contains(dictionaryError(",]!j"), "system/controlDict:1: a second YAML document")) << dictionaryError(",]!j");
     EXPECT_TRUE(contains(m, "a second YAML document")) << m;
 }
 
