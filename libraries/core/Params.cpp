@@ -167,6 +167,8 @@ const ParamSpec& Params::spec(const std::string& name) const {
 
 namespace {
 void checkRange(const Dictionary& d, const ParamSpec& s, double v, const std::string& owner) {
+    // A value the file gives is finite (Dictionary refuses .inf and .nan); NaN here is a default
+    // that means "unset", read where the model needs it given.
     if (std::isnan(v)) {
         throw d.error(s.name, fmt::format("value is not a number (nan) for {}{}", owner,
                                           s.rangeText().empty() ? "" : ": must be " + s.rangeText()));
@@ -196,7 +198,7 @@ std::string Params::word(const std::string& name) const {
     const ParamSpec& s = spec(name);
     std::string v = dict_.get<std::string>(name, s.wordDefault);
     if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), v) == s.choices.end()) {
-        throw dict_.error(name, fmt::format("'{}' is not valid for {}{}. Valid: {}", v, owner_,
+        throw dict_.error(name, fmt::format("'{}' is not valid for {}{}. Valid: {}", abbreviated(v), owner_,
                                             didYouMean(v, s.choices), joinNames(s.choices)));
     }
     return v;

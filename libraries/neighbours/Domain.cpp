@@ -22,6 +22,13 @@ Domain Domain::fromDictionary(const Dictionary& dict, int dim) {
     checkSize(hi.size(), "max");
     checkSize(per.size(), "periodic");
     for (int k = 0; k < dim; ++k) {
+        // An infinite box has no periodic length (fmod by inf leaves every particle where it is:
+        // `periodic: [true]` silently ran non-periodic) and no cell grid. The bounds are finite
+        // (Dictionary refuses .inf); their difference must be too.
+        if (!std::isfinite(hi[k] - lo[k])) {
+            throw dict.error("max", fmt::format("max[{}] - min[{}] = {:g} - {:g} overflows: the domain must be a finite box",
+                                                k, k, hi[k], lo[k]));
+        }
         if (!(hi[k] > lo[k])) {
             throw dict.error("max", fmt::format("max[{}] = {:g} must exceed min[{}] = {:g}", k, hi[k], k, lo[k]));
         }

@@ -6,6 +6,7 @@
 #include "core/Log.hpp"
 #include "core/Plugins.hpp"
 #include "core/Registry.hpp"
+#include "core/Threads.hpp"
 #include "exact/ExactRegistry.hpp"
 #include "init/Shape.hpp"
 #include "io/CaseLock.hpp"
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
     app.add_option("--help-model", help, "the families; a family's models; a model's parameters (with the case's plugins)")
         ->expected(0, 2)
         ->option_text("[FAMILY [NAME]]");
-    app.add_option("-t,--threads", threads, "OpenMP threads (overrides controlDict)");
+    app.add_option("-t,--threads", threads, fmt::format("OpenMP threads, 1 to {} (overrides controlDict)", maxThreads));
     app.add_option("--lib", libs, "load a plugin library before listing/help (like controlDict libs)")
         ->option_text("FILE.so");
     auto args = openFoamStyleArgs(argc, argv, {"case", "validate", "list", "threads", "lib"});
@@ -105,10 +106,17 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (app.count("--help-model")) return helpModel(help);
-        if (threads > 0) omp_set_num_threads(threads);
+        const bool threadsGiven = app.count("--threads") > 0;
+        if (threadsGiven) {
+            if (std::string why = threadCountProblem(threads); !why.empty()) {
+                throw InputError("command line", 0, "-threads", why);
+            }
+            if (std::string w = oversubscriptionWarning(threads); !w.empty()) spdlog::warn("-threads: {}", w);
+            omp_set_num_threads(threads);
+        }
         Case c(caseDir);
         Simulation sim(c);
-        if (threads > 0) omp_set_num_threads(threads);
+        if (threadsGiven) omp_set_num_threads(threads); // over controlDict's threads
         if (validate) {
             fmt::print("{}", sim.pipeline());
             fmt::print("Case {} is valid.\n", c.name());

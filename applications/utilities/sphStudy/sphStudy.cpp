@@ -22,6 +22,7 @@
 #include "../../common/ApplicationMain.hpp"
 #include "../../common/CaseEdit.hpp"
 #include "PointProcess.hpp"
+#include "StudyDict.hpp"
 #include "StudyPaths.hpp"
 #include "core/Dictionary.hpp"
 #include "io/AtomicFile.hpp"
@@ -44,14 +45,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct AxisValue {
-    std::string label;
-    std::vector<std::pair<std::string, std::string>> edits;
-};
-struct Axis {
-    std::string name;
-    std::vector<AxisValue> values;
-};
 struct Point {
     std::vector<const AxisValue*> choice;
     std::string name() const {
@@ -154,29 +147,14 @@ int main(int argc, char** argv) {
         fs::path dir = fs::absolute(studyDir);
         Dictionary d = Dictionary::fromFile(insideStudy(dir, "system/studyDict"));
         io::CaseLock lock(dir, "sphStudy"); // one sweep at a time per study (its points lock their own)
-        fs::path base = (dir / d.get<std::string>("case")).lexically_normal();
+        const StudyDict study = readStudyDict(d, dir);
+        fs::path base = (dir / study.caseDir).lexically_normal();
         if (!fs::exists(base / "system/controlDict")) {
             throw d.error("case", fmt::format("'{}' is not a case directory", base.string()));
         }
-        std::string field = d.sub("error").get<std::string>("field");
-        int threads = static_cast<int>(d.get<long>("threads", 1));
-        int parallel = static_cast<int>(d.get<long>("parallel", std::max(1u, std::thread::hardware_concurrency() / std::max(threads, 1))));
-        std::vector<Axis> axes;
-        for (const auto& a : d.list("axes")) {
-            Axis axis{a.get<std::string>("name"), {}};
-            for (const auto& v : a.list("values")) {
-                AxisValue value{study::safeLabel(v), {}};
-                Dictionary set = v.sub("set");
-                for (const auto& key : set.keys()) {
-                    study::checkEditTarget(set, key, base);
-                    value.edits.push_back({key, set.get<std::string>(key)});
-                }
-                axis.values.push_back(value);
-            }
-            if (axis.values.empty()) throw a.error("values", "an axis needs at least one value");
-            axes.push_back(axis);
-        }
-        d.requireAllRead();
+        const std::string& field = study.field;
+        const int threads = study.threads, parallel = study.parallel;
+        const std::vector<Axis>& axes = study.axes;
         std::vector<Point> points{{}};
         for (const auto& axis : axes) {
             std::vector<Point> next;
