@@ -20,13 +20,16 @@ const char* const acceptedArrayTypes = "Int8, UInt8, Int16, UInt16, Int32, UInt3
 namespace {
 
 // The elements of a PolyData file as VTK writes it (InformationKey/Value: the ranges VTK stores
-// with some arrays). Anything else, the `<Array>` of string arrays included, is refused.
+// with some arrays). Anything else is refused, and so is a string `<Array>` anywhere but the two
+// that Shizuku's own writer puts in <FieldData> (VtpWriter.cpp): a string DataArray among the
+// point data crashed VTK 9.1's reader, and nothing Shizuku reads needs other strings.
 const std::vector<std::string> knownElements = {"VTKFile", "PolyData", "Piece", "FieldData", "PointData",
                                                 "CellData", "Points", "Verts", "Lines", "Strips", "Polys",
                                                 "DataArray", "InformationKey", "Value", "AppendedData"};
 const std::vector<std::string> numericTypes = {"Int8", "UInt8", "Int16", "UInt16", "Int32",
                                                "UInt32", "Int64", "UInt64", "Float32", "Float64"};
 const std::vector<std::string> formats = {"ascii", "binary", "appended"};
+const std::vector<std::string> stringFieldData = {"MaterialNames", "FieldUnits"};
 const std::vector<std::string> compressors = {"vtkZLibDataCompressor", "vtkLZ4DataCompressor",
                                               "vtkLZMADataCompressor"};
 // Attributes that VTK reads as counts or offsets: whole numbers, never negative.
@@ -94,6 +97,25 @@ void checkDataArray(State& s, const std::map<std::string, std::string>& a) {
     }
 }
 
+// <Array type="String"> directly in <FieldData>, named as the writer names them.
+void checkStringArray(State& s, const std::map<std::string, std::string>& a) {
+    auto name = a.find("Name");
+    auto type = a.find("type");
+    if (s.open.empty() || s.open.back() != "FieldData" || name == a.end() || !oneOf(name->second, stringFieldData) ||
+        type == a.end() || type->second != "String") {
+        const std::string where = s.open.empty() ? std::string() : " in <" + s.open.back() + ">";
+        return s.refuse(fmt::format("unexpected element <Array '{}'>{}: a particle file holds numeric <DataArray>s "
+                                    "only (of type {}), and in <FieldData> the string arrays {}",
+                                    name == a.end() ? std::string("(no name)") : abbreviated(name->second), where,
+                                    acceptedArrayTypes, joinNames(stringFieldData)));
+    }
+    auto format = a.find("format");
+    if (format != a.end() && !oneOf(format->second, formats)) {
+        return s.refuse(fmt::format("{} has format '{}'; accepted formats: {}", describeArray(s, a),
+                                    abbreviated(format->second), joinNames(formats)));
+    }
+}
+
 void XMLCALL onStart(void* data, const XML_Char* name, const XML_Char** attrs) {
     State& s = *static_cast<State*>(data);
     const std::string element = name;
@@ -119,6 +141,9 @@ void XMLCALL onStart(void* data, const XML_Char* name, const XML_Char** attrs) {
         if (order != a.end() && order->second != "LittleEndian" && order->second != "BigEndian") {
             return s.refuse(fmt::format("byte_order '{}'; accepted: LittleEndian, BigEndian", abbreviated(order->second)));
         }
+    } else if (element == "Array") {
+        checkStringArray(s, a);
+        if (!s.problem.empty()) return;
     } else if (!oneOf(element, knownElements)) {
         std::string what = element;
         if (auto n = a.find("Name"); n != a.end()) what += " '" + abbreviated(n->second) + "'";

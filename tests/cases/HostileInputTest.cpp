@@ -125,6 +125,9 @@ TEST(HostileInput, StringArrayElementAndOddComponentsAreRefusedBeforeVtk) {
     };
     std::string m = errorWith("<FieldData", "<Array type=\"String\" Name=\"Note\" NumberOfTuples=\"1\" format=\"ascii\">x</Array>");
     EXPECT_TRUE(contains(m, "unexpected element <Array 'Note'> in <FieldData>")) << m;
+    // The writer's own string arrays (MaterialNames, FieldUnits) pass in <FieldData>, nowhere else.
+    m = errorWith("<PointData", "<Array type=\"String\" Name=\"MaterialNames\" NumberOfTuples=\"1\" format=\"ascii\">x</Array>");
+    EXPECT_TRUE(contains(m, "unexpected element <Array 'MaterialNames'> in <PointData>")) << m;
     m = errorWith("<PointData", "<DataArray type=\"Float64\" Name=\"Odd\" NumberOfComponents=\"0\" format=\"ascii\"></DataArray>");
     EXPECT_TRUE(contains(m, "array 'Odd' in <PointData> has NumberOfComponents '0'")) << m;
     m = errorWith("<PointData", "<DataArray type=\"Float64\" Name=\"Odd\" format=\"ascii\"");
