@@ -205,7 +205,7 @@ void writeVtp(const std::filesystem::path& file, const Particles& p, double time
         if (code == vtkErrorCode::OutOfDiskSpaceError) {
             messages = std::strerror(ENOSPC);
         } else if (code != vtkErrorCode::NoError) {
-            messages = fmt::format("{} ({})", vtkErrorCode::GetStringFromErrorCode(code), abbreviated(capture.summary(), 300));
+            messages = vtkErrorCode::GetStringFromErrorCode(code); // the system's reason (e.g. "File too large")
         } else {
             messages = abbreviated(capture.summary(), 300);
         }

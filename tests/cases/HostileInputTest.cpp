@@ -10,7 +10,9 @@
 #include "io/VtpReader.hpp"
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <functional>
 #include <limits>
 #include <random>
@@ -339,12 +341,32 @@ TEST(HostileInput, BadInitialParticleValuesEndedInMisleadingMessages) {
     }
 }
 
-// A full disk gave a VTK pipeline dump without the reason. /dev/full stands for the full disk:
-// the writer's temporary file is made a link to it.
+// A full disk gave a VTK pipeline dump without the reason. A file-size limit (RLIMIT_FSIZE, 64 KiB)
+// stands for the full disk: writes past it fail as they do on a full device. (A link to
+// /dev/full planted at the temporary's name no longer works: the writer's temporary is created
+// O_EXCL | O_NOFOLLOW after removing whatever was there.)
+class FileSizeLimit {
+public:
+    explicit FileSizeLimit(rlim_t bytes) {
+        getrlimit(RLIMIT_FSIZE, &old_);
+        previous_ = std::signal(SIGXFSZ, SIG_IGN); // the write fails with EFBIG instead of a signal
+        rlimit limit = old_;
+        limit.rlim_cur = bytes;
+        setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    ~FileSizeLimit() {
+        setrlimit(RLIMIT_FSIZE, &old_);
+        std::signal(SIGXFSZ, previous_);
+    }
+
+private:
+    rlimit old_{};
+    void (*previous_)(int) = nullptr;
+};
+
 TEST(HostileInput, FullDiskGaveAPipelineDumpWithoutTheReason) {
     CaseCopy c(tutorial("shockTube/sod"), "sod");
     const fs::path file = c.dir() / "out.vtp";
-    fs::create_symlink("/dev/full", c.dir() / "out.vtp.tmp");
     Particles p(1);
     p.addScalar(field::mass, true);
     p.resize(100000); // random values (zlib cannot shrink them) fill more than the stream's buffer
@@ -355,13 +377,16 @@ TEST(HostileInput, FullDiskGaveAPipelineDumpWithoutTheReason) {
         p.component(field::position, 0)[i] = uniform(random);
     }
     try {
+        const FileSizeLimit full(64 * 1024);
         writeVtp(file, p, 0.0);
         FAIL() << "writing to a full disk succeeded";
     } catch (const std::runtime_error& e) {
         const std::string m = e.what();
-        EXPECT_TRUE(contains(m, "cannot write '" + file.string() + "'")) << m;
-        EXPECT_TRUE(contains(m, "No space left on device")) << m;
-        EXPECT_LT(m.size(), 600u) << m;
+        // The reason as the system gives it: EFBIG here, ENOSPC ("No space left on device") on a
+        // full device; no pipeline trace.
+        EXPECT_TRUE(contains(m, "cannot write '" + file.string() + "': File too large")) << m;
+        EXPECT_FALSE(contains(m, "vtkInformation")) << m;
+        EXPECT_LT(m.size(), 300u) << m;
     }
 }
 

@@ -71,7 +71,7 @@ planted_crash_dump_symlinks_targets_untouched)
   # The watchdog's dump over planted links: the links are replaced, their targets untouched.
   dir=$work/nan
   cp -r "$src/tests/hard/cases/coincident" "$dir"
-  sed -i 's|fields: {Density: 1, Pressure: 1, Velocity: \[0, 0\]}|fields: {Density: 1, InternalEnergy: "x > 0.4 \&\& y > 0.4 ? sqrt(-1) : 1.5", Velocity: [0, 0]}|' "$dir/system/initDict"
+  sed -i 's|fields: {Density: 1, Pressure: 1, Velocity: \[0, 0\]}|fields: {Density: 1, Pressure: 1, Velocity: ["x > 0.4 \&\& y > 0.4 ? 1e200 : 0", 0]}|' "$dir/system/initDict"
   "$bin/sphInit" -case "$dir" > "$work/log" 2>&1 || fail "sphInit: $(cat "$work/log")"
   solveExpecting 3 "Full-precision dump" "$dir"
   txt=$(cd "$dir/crash" && ls crash_0_particle_*.txt) || fail "no dump"
@@ -84,7 +84,7 @@ planted_crash_dump_symlinks_targets_untouched)
   solveExpecting 3 "Full-precision dump" "$dir"
   [ "$(fingerprint "$work/outside")" = "$before" ] || fail "a planted link's target was overwritten"
   [ -f "$dir/crash/$txt" ] && [ ! -L "$dir/crash/$txt" ] || fail "the dump is not a regular file of crash/"
-  grep -qE "InternalEnergy = -?nan" "$dir/crash/$txt" || fail "the dump does not show the NaN"
+  grep -qE "Acceleration = -?(inf|nan)" "$dir/crash/$txt" || fail "the dump does not show the infinite acceleration"
   # crash/ itself a link out: no dump, the reason in the message, the target untouched.
   rm -rf "$dir/crash" && ln -s "$work/outside" "$dir/crash"
   solveExpecting 3 "no crash dump: 'crash' is a symbolic link" "$dir"

@@ -46,7 +46,7 @@ double columnError(int perUnit, double endTime) {
                        "    spacing: " + std::to_string(dx) + "\n    material: fluid\n"
                        "    fields: {Density: 1, InternalEnergy: 1, Velocity: [0, 0]}\n";
     c.write("system/initDict", init);
-    c.replace("system/sphSchemes", "hMax: 0.075", "hMax: " + std::to_string(3 * dx));
+    c.replace("system/sphSchemes", "hMax: 0.05", "hMax: " + std::to_string(3 * dx));
     c.replace("system/sphSchemes", "max: [0.5, 2.0]", "max: [1, 2.0]");
     c.replace("system/controlDict", "endTime: 10", "endTime: " + std::to_string(endTime));
     c.replace("system/controlDict", "writeControl: runTime", "writeControl: none");

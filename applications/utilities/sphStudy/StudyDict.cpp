@@ -14,7 +14,12 @@ namespace shizuku {
 StudyDict readStudyDict(const Dictionary& d, const std::filesystem::path& studyDir) {
     StudyDict s;
     s.caseDir = d.get<std::string>("case");
+    // With the study's directory: the base case must exist, and every `set:` file be inside it.
     const std::filesystem::path base = (studyDir / s.caseDir).lexically_normal();
+    const bool checkPaths = !studyDir.empty();
+    if (checkPaths && !std::filesystem::exists(base / "system/controlDict")) {
+        throw d.error("case", fmt::format("'{}' is not a case directory", base.string()));
+    }
     s.field = d.sub("error").get<std::string>("field");
     const long threads = d.get<long>("threads", 1);
     if (std::string why = threadCountProblem(threads); !why.empty()) throw d.error("threads", why);
@@ -31,7 +36,7 @@ StudyDict readStudyDict(const Dictionary& d, const std::filesystem::path& studyD
             AxisValue value{study::safeLabel(v), {}};
             Dictionary set = v.sub("set");
             for (const auto& key : set.keys()) {
-                study::checkEditTarget(set, key, base);
+                if (checkPaths) study::checkEditTarget(set, key, base);
                 value.edits.push_back({key, set.get<std::string>(key)});
             }
             axis.values.push_back(value);

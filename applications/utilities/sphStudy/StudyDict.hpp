@@ -30,9 +30,10 @@ struct StudyDict {
 inline constexpr std::size_t maxStudyPoints = 10000;
 
 // Every key read and checked (threads and parallel within their limits, each axis with a value,
-// the sweep not larger than maxStudyPoints, labels safe names and every `set:` file inside the
-// base case `studyDir/case`: StudyPaths.hpp), unknown keys refused; InputError names file, line,
-// key. Whether `case` is a case directory is for the caller to check.
+// the sweep not larger than maxStudyPoints, labels safe names: StudyPaths.hpp), unknown keys
+// refused; InputError names file, line, key. Given the study's directory it also checks that
+// `studyDir/case` is a case directory and that every `set:` file lies inside it (without one,
+// as the fuzzer calls it, nothing on disk is looked at).
 StudyDict readStudyDict(const Dictionary& d, const std::filesystem::path& studyDir = {});
 
 } // namespace shizuku

@@ -148,10 +148,7 @@ int main(int argc, char** argv) {
         Dictionary d = Dictionary::fromFile(insideStudy(dir, "system/studyDict"));
         io::CaseLock lock(dir, "sphStudy"); // one sweep at a time per study (its points lock their own)
         const StudyDict study = readStudyDict(d, dir);
-        fs::path base = (dir / study.caseDir).lexically_normal();
-        if (!fs::exists(base / "system/controlDict")) {
-            throw d.error("case", fmt::format("'{}' is not a case directory", base.string()));
-        }
+        const fs::path base = (dir / study.caseDir).lexically_normal();
         const std::string& field = study.field;
         const int threads = study.threads, parallel = study.parallel;
         const std::vector<Axis>& axes = study.axes;
