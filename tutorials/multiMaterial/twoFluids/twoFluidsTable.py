@@ -5,7 +5,8 @@ bulk, and the largest speed; then whether a gas particle is inside the liquid la
 
     twoFluidsTable.py CASE_DIR [--p0 1]
 
-The .vtp reader is etc/plot/vtpParticles.py, installed next to sphSolve (share/shizuku/plot).
+The .vtp reader is the project's Python reader (python/shizuku), installed next to sphSolve
+(share/shizuku/python).
 """
 import argparse
 import glob
@@ -17,8 +18,8 @@ import numpy as np
 
 solver = shutil.which("sphSolve")
 if solver:
-    sys.path.insert(0, os.path.join(os.path.dirname(solver), "..", "share", "shizuku", "plot"))
-from vtpParticles import readPvd, readVtp  # noqa: E402
+    sys.path.insert(0, os.path.join(os.path.dirname(solver), "..", "share", "shizuku", "python"))
+from shizuku import readPvd, readVtp  # noqa: E402
 
 INTERFACES, BAND = (0.25, 0.75), 0.05
 LIQUID, GAS = 0, 1
