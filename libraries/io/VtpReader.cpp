@@ -20,6 +20,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <system_error>
 
 namespace shizuku {
@@ -94,6 +95,38 @@ bool endsWithClosingTag(const std::filesystem::path& file) {
     return end.size() >= tag.size() && end.compare(end.size() - tag.size(), tag.size(), tag) == 0;
 }
 
+// The file's text without its string <Array> elements, which VtpHeaderCheck allows only as the
+// writer's own MaterialNames and FieldUnits in <FieldData>. VTK 9.1's string-array reader reads
+// out of bounds on a damaged one (vtpFuzzer: an appended FieldUnits whose NumberOfTuples does not
+// match its data, heap-use-after-free in vtkXMLReader::ReadArrayValues), and nothing read here
+// needs them (the Python reader and ParaView read them themselves). Appended offsets count from
+// the start of <AppendedData>, so removing header elements leaves them valid.
+std::string withoutStringArrays(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t at = 0;
+    for (;;) {
+        const std::size_t headerEnd = std::min(text.find("<AppendedData"), text.size());
+        at = text.find("<Array", at);
+        if (at >= headerEnd) break;
+        const char next = at + 6 < text.size() ? text[at + 6] : '\0';
+        if (next != ' ' && next != '\t' && next != '\n' && next != '\r' && next != '>') {
+            at += 6; // another element whose name begins with "Array"
+            continue;
+        }
+        const std::size_t close = text.find('>', at);
+        if (close == std::string::npos || close >= headerEnd) break; // the header check refused such a file
+        std::size_t end = close + 1;
+        if (text[close - 1] != '/') {
+            const std::size_t endTag = text.find("</Array>", close);
+            if (endTag == std::string::npos || endTag >= headerEnd) break;
+            end = endTag + 8;
+        }
+        text.erase(at, end - at);
+    }
+    return text;
+}
+
 vtkSmartPointer<vtkPolyData> readPolyData(const std::filesystem::path& file) {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) fail(file, "file not found");
@@ -109,7 +142,9 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::filesystem::path& file) {
     if (!endsWithClosingTag(file)) fail(file, "truncated .vtp file: it does not end with </VTKFile>");
     io::checkVtpHeader(file);
     if (std::string why = io::checkAppendedData(file); !why.empty()) fail(file, "corrupt .vtp file: " + why);
-    reader->SetFileName(file.c_str());
+    const std::string text = withoutStringArrays(file);
+    reader->ReadFromInputStringOn();
+    reader->SetInputString(text);
     try {
         reader->Update();
     } catch (const std::exception& e) {

@@ -153,6 +153,27 @@ TEST(HostileInput, HugeCompressionBlockSizeIsRefusedBeforeVtkAllocatesIt) {
         << m;
 }
 
+// Found by vtpFuzzer: an appended FieldUnits string array whose NumberOfTuples does not match
+// its data made VTK 9.1's reader read freed memory (ASan: heap-use-after-free in
+// vtkXMLReader::ReadArrayValues). The reader now hands VTK the file without its string arrays
+// (the writer's MaterialNames and FieldUnits, which nothing read through VTK needs): the damaged
+// count is never parsed and the particles read as before.
+TEST(HostileInput, DamagedStringFieldDataReadOutOfBoundsInVtk) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    const VtpData before = readVtp(c.dir() / "0/particles.vtp", 1);
+    std::string text = c.read("0/particles.vtp");
+    const std::size_t units = text.find("Name=\"FieldUnits\" NumberOfTuples=\"");
+    ASSERT_NE(units, std::string::npos);
+    const std::size_t count = units + std::string("Name=\"FieldUnits\" NumberOfTuples=\"").size();
+    text.replace(count, text.find('"', count) - count, "100000");
+    c.write("0/particles.vtp", text);
+    const VtpData after = readVtp(c.dir() / "0/particles.vtp", 1);
+    EXPECT_EQ(after.particles.size(), before.particles.size());
+    EXPECT_EQ(after.time, before.time);
+    EXPECT_EQ(differingFields(after.particles, before.particles), "");
+}
+
 // checkParticles kept pointers into the temporary list of field names: the report of a
 // non-finite value printed std::bad_alloc (or garbage) instead of naming the field. A zero mass
 // (refused in the initial particles, so set here after the start) and a NaN internal energy
