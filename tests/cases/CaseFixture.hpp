@@ -11,7 +11,9 @@
 #include "simulation/Case.hpp"
 #include "simulation/Simulation.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
 
 #include <cstring>
 #include <filesystem>
@@ -20,6 +22,9 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
+
+extern char** environ;
 
 namespace shizuku::testing {
 
@@ -78,6 +83,24 @@ public:
 private:
     fs::path dir_;
 };
+
+// Starts `solver -case dir` as a process of its own, its stdout and stderr in dir/log.sphSolve,
+// for the tests that signal or kill a real run. Returns its pid, 0 if it could not be started.
+inline pid_t spawnSolver(const fs::path& solver, const fs::path& dir) {
+    const std::string log = (dir / "log.sphSolve").string();
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    std::vector<std::string> args = {solver.string(), "-case", dir.string()};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawn(&pid, solver.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid = 0;
+    posix_spawn_file_actions_destroy(&actions);
+    return pid;
+}
 
 // The message of the InputError that setting up `c` throws (sphInit first when `initialise`,
 // then the Case and its Simulation), "" if none.

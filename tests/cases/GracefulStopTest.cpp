@@ -18,7 +18,6 @@
 #include <functional>
 #include <thread>
 
-extern char** environ;
 
 namespace shizuku::testing {
 namespace {
@@ -56,18 +55,8 @@ void setUpSod(CaseCopy& c) {
 // (it is then in mid-run), calls `interrupt(pid)`. Returns the wait status.
 int solveAndInterrupt(const fs::path& dir, const std::function<void(pid_t)>& interrupt) {
     const fs::path solver = fs::path(SHIZUKU_BINARY_DIR) / "bin" / "sphSolve";
-    const std::string log = (dir / "log.sphSolve").string();
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    std::vector<std::string> args = {solver.string(), "-case", dir.string()};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    EXPECT_EQ(posix_spawn(&pid, solver.c_str(), &actions, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&actions);
+    const pid_t pid = spawnSolver(solver, dir);
+    EXPECT_NE(pid, 0);
     const fs::path second = dir / "VTK" / "sod_1.vtp";
     const auto start = std::chrono::steady_clock::now();
     int status = 0;

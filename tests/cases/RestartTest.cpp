@@ -22,7 +22,6 @@
 #include <set>
 #include <thread>
 
-extern char** environ;
 
 namespace shizuku::testing {
 namespace {
@@ -475,18 +474,9 @@ TEST(Restart, SolverKilledAtARandomMomentContinuesBitForBit) {
     killed.initialise();
 
     const fs::path checkpoint = checkpointPath(killed.dir());
-    const std::string log = (killed.dir() / "log.sphSolve").string(), dir = killed.dir().string();
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    std::vector<std::string> args = {solver.string(), "-case", dir};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, solver.c_str(), &actions, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&actions);
+    const std::string log = (killed.dir() / "log.sphSolve").string();
+    const pid_t pid = spawnSolver(solver, killed.dir());
+    ASSERT_NE(pid, 0);
     const auto start = std::chrono::steady_clock::now();
     while (!fs::exists(checkpoint) && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
