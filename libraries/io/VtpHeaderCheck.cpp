@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -36,6 +38,25 @@ const std::vector<std::string> compressors = {"vtkZLibDataCompressor", "vtkLZ4Da
 const std::vector<std::string> countAttributes = {"NumberOfPoints", "NumberOfVerts", "NumberOfLines",
                                                   "NumberOfStrips", "NumberOfPolys", "NumberOfTuples", "offset"};
 constexpr int maxComponents = 9; // a 3x3 tensor
+// VTK allocates an array's values from the counts in the header before it reads any data. A count
+// is believable if the file could hold that many bytes of values: as stored (ASCII: at least two
+// characters per value of up to 8 bytes, base64 4/3), or compressed at the compressor's best ratio
+// (zlib ~1032:1, LZ4 ~255:1; LZMA can go further on constant data).
+constexpr std::uint64_t uncompressedRatio = 8;
+constexpr std::uint64_t slack = 4096;
+
+std::uint64_t compressionRatio(const std::string& compressor) {
+    if (compressor.empty()) return uncompressedRatio;
+    if (compressor == "vtkLZMADataCompressor") return 100000;
+    return 1100;
+}
+
+int typeSize(const std::string& type) {
+    if (type.find("8") != std::string::npos) return 1;
+    if (type.find("16") != std::string::npos) return 2;
+    if (type.find("32") != std::string::npos) return 4;
+    return 8;
+}
 
 bool oneOf(const std::string& v, const std::vector<std::string>& list) {
     return std::find(list.begin(), list.end(), v) != list.end();
@@ -53,6 +74,11 @@ struct State {
     std::vector<std::string> open; // enclosing elements
     bool sawRoot = false;
     bool done = false; // reached <AppendedData>: binary follows
+    std::uint64_t fileSize = 0;
+    VtpLayout layout;
+    // The enclosing <Piece>'s counts: the number of tuples of the arrays below it.
+    std::map<std::string, std::uint64_t> piece;
+    bool collectingText = false; // inside an inline binary <DataArray>: its base64 text is kept
 
     void refuse(std::string why) {
         if (!problem.empty()) return;
@@ -74,6 +100,44 @@ std::string describeArray(const State& s, const std::map<std::string, std::strin
     return fmt::format("array '{}'{}", name == a.end() ? std::string("(no name)") : abbreviated(name->second), where);
 }
 
+std::uint64_t count(const std::map<std::string, std::uint64_t>& counts, const char* key) {
+    auto it = counts.find(key);
+    return it == counts.end() ? 0 : it->second;
+}
+
+// The number of values VTK will allocate for this array, against what the file can hold.
+void checkValueCount(State& s, const std::map<std::string, std::string>& a, const std::string& what,
+                     const std::string& type, int nc) {
+    const std::string where = s.open.empty() ? std::string() : s.open.back();
+    std::uint64_t tuples = 0;
+    std::string from;
+    if (where == "FieldData") {
+        auto t = a.find("NumberOfTuples");
+        tuples = t == a.end() ? 1 : std::stoull(t->second);
+        from = "NumberOfTuples";
+    } else if (where == "PointData" || where == "Points") {
+        tuples = count(s.piece, "NumberOfPoints");
+        from = "the piece's NumberOfPoints";
+    } else if (where == "CellData") {
+        for (const char* k : {"NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"}) {
+            const std::uint64_t c = count(s.piece, k);
+            tuples = tuples > UINT64_MAX - c ? UINT64_MAX : tuples + c;
+        }
+        from = "the piece's number of cells";
+    } else if (where == "Verts" || where == "Lines" || where == "Strips" || where == "Polys") {
+        auto name = a.find("Name");
+        if (name == a.end() || name->second != "offsets") return; // connectivity: sized by its offsets
+        tuples = count(s.piece, ("NumberOf" + where).c_str());
+        from = "the piece's NumberOf" + where;
+    }
+    const std::uint64_t ceiling = compressionRatio(s.layout.compressor) * s.fileSize + slack;
+    const std::uint64_t perTuple = static_cast<std::uint64_t>(nc) * static_cast<std::uint64_t>(typeSize(type));
+    if (tuples > ceiling / perTuple) {
+        return s.refuse(fmt::format("{} would hold {} values ({}), more than a file of {} bytes can hold", what,
+                                    tuples, from, s.fileSize));
+    }
+}
+
 void checkDataArray(State& s, const std::map<std::string, std::string>& a) {
     const std::string what = describeArray(s, a);
     auto type = a.find("type");
@@ -87,6 +151,7 @@ void checkDataArray(State& s, const std::map<std::string, std::string>& a) {
         return s.refuse(fmt::format("{} has format '{}'; accepted formats: {}", what, abbreviated(format->second),
                                     joinNames(formats)));
     }
+    int nc = 1;
     auto components = a.find("NumberOfComponents");
     if (components != a.end()) {
         const std::string& v = components->second;
@@ -94,7 +159,29 @@ void checkDataArray(State& s, const std::map<std::string, std::string>& a) {
             return s.refuse(fmt::format("{} has NumberOfComponents '{}'; accepted: 1 to {}", what, abbreviated(v),
                                         maxComponents));
         }
+        nc = static_cast<int>(std::stol(v));
     }
+    checkValueCount(s, a, what, type->second, nc);
+    if (!s.problem.empty()) return;
+
+    // VTK reads an array from <AppendedData> when it has an offset, whatever its format says;
+    // the binary check must see the same arrays, so the two attributes must agree.
+    const std::string f = format == a.end() ? std::string() : format->second;
+    auto offset = a.find("offset");
+    if (f == "appended" && offset == a.end()) return s.refuse(fmt::format("{} has format 'appended' but no offset", what));
+    if (f != "appended" && offset != a.end()) {
+        return s.refuse(fmt::format("{} has an offset but format '{}'; an offset belongs to format 'appended' only",
+                                    what, abbreviated(f)));
+    }
+    if (f != "appended" && f != "binary") return;
+    BinaryArray b;
+    auto name = a.find("Name");
+    if (name != a.end()) b.name = abbreviated(name->second);
+    b.line = static_cast<int>(XML_GetCurrentLineNumber(s.parser));
+    b.appended = f == "appended";
+    if (b.appended) b.offset = std::stoull(offset->second);
+    s.layout.arrays.push_back(std::move(b));
+    s.collectingText = f == "binary";
 }
 
 // <Array type="String"> directly in <FieldData>, named as the writer names them.
@@ -141,6 +228,9 @@ void XMLCALL onStart(void* data, const XML_Char* name, const XML_Char** attrs) {
         if (order != a.end() && order->second != "LittleEndian" && order->second != "BigEndian") {
             return s.refuse(fmt::format("byte_order '{}'; accepted: LittleEndian, BigEndian", abbreviated(order->second)));
         }
+        s.layout.headerWidth = header != a.end() && header->second == "UInt64" ? 8 : 4;
+        s.layout.bigEndian = order != a.end() && order->second == "BigEndian";
+        if (compressor != a.end()) s.layout.compressor = compressor->second;
     } else if (element == "Array") {
         checkStringArray(s, a);
         if (!s.problem.empty()) return;
@@ -159,9 +249,24 @@ void XMLCALL onStart(void* data, const XML_Char* name, const XML_Char** attrs) {
                                         abbreviated(v->second)));
         }
     }
+    if (element == "Piece") {
+        s.piece.clear();
+        for (const char* k : {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"}) {
+            if (auto v = a.find(k); v != a.end()) s.piece[k] = std::stoull(v->second);
+        }
+    }
     if (element == "DataArray") checkDataArray(s, a);
+    if (!s.problem.empty()) return;
     if (element == "AppendedData") {
-        // Raw binary follows the tag: the header ends here.
+        auto encoding = a.find("encoding");
+        if (encoding == a.end() || (encoding->second != "raw" && encoding->second != "base64")) {
+            return s.refuse(fmt::format("<AppendedData> has encoding '{}'; accepted: raw, base64",
+                                        encoding == a.end() ? std::string() : abbreviated(encoding->second)));
+        }
+        s.layout.appendedBase64 = encoding->second == "base64";
+        s.layout.appendedTagEnd = static_cast<std::uint64_t>(XML_GetCurrentByteIndex(s.parser)) +
+                                  static_cast<std::uint64_t>(XML_GetCurrentByteCount(s.parser));
+        // Binary follows the tag: the header ends here.
         s.done = true;
         XML_StopParser(s.parser, XML_FALSE);
         return;
@@ -172,6 +277,17 @@ void XMLCALL onStart(void* data, const XML_Char* name, const XML_Char** attrs) {
 void XMLCALL onEnd(void* data, const XML_Char*) {
     State& s = *static_cast<State*>(data);
     if (!s.open.empty()) s.open.pop_back();
+    s.collectingText = false;
+}
+
+// The base64 text of an inline binary array, for the size check of its header.
+void XMLCALL onText(void* data, const XML_Char* text, int length) {
+    State& s = *static_cast<State*>(data);
+    if (!s.collectingText) return;
+    std::string& out = s.layout.arrays.back().text;
+    for (int i = 0; i < length; ++i) {
+        if (!std::isspace(static_cast<unsigned char>(text[i]))) out.push_back(text[i]);
+    }
 }
 
 struct ParserDeleter {
@@ -180,15 +296,19 @@ struct ParserDeleter {
 
 } // namespace
 
-void checkVtpHeader(const std::filesystem::path& file) {
+VtpLayout checkVtpHeader(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file.string(), 0, "", "cannot open the file");
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(file, ec);
     std::unique_ptr<XML_ParserStruct, ParserDeleter> parser(XML_ParserCreate(nullptr));
     if (!parser) throw std::bad_alloc();
     State s;
     s.parser = parser.get();
+    s.fileSize = ec ? 0 : size;
     XML_SetUserData(parser.get(), &s);
     XML_SetElementHandler(parser.get(), onStart, onEnd);
+    XML_SetCharacterDataHandler(parser.get(), onText);
     char chunk[65536];
     bool last = false;
     while (!last) {
@@ -196,12 +316,13 @@ void checkVtpHeader(const std::filesystem::path& file) {
         const std::streamsize got = in.gcount();
         last = got < static_cast<std::streamsize>(sizeof chunk);
         if (XML_Parse(parser.get(), chunk, static_cast<int>(got), last) == XML_STATUS_OK) continue;
-        if (s.done) return;
+        if (s.done) return s.layout;
         if (!s.problem.empty()) throw InputError(file.string(), s.problemLine, "", "refused .vtp file: " + s.problem);
         throw InputError(file.string(), static_cast<int>(XML_GetCurrentLineNumber(parser.get())), "",
                          fmt::format("malformed .vtp file: {}", XML_ErrorString(XML_GetErrorCode(parser.get()))));
     }
     if (!s.problem.empty()) throw InputError(file.string(), s.problemLine, "", "refused .vtp file: " + s.problem);
+    return s.layout;
 }
 
 } // namespace shizuku::io

@@ -2,7 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/FieldNames.hpp"
-#include "io/AppendedDataCheck.hpp"
+#include "io/BinaryHeaderCheck.hpp"
 #include "io/VtpHeaderCheck.hpp"
 #include "io/VtkMessages.hpp"
 
@@ -140,8 +140,8 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::filesystem::path& file) {
         fail(file, "not a VTK XML PolyData (.vtp) file" + (why.empty() ? std::string() : ": " + why));
     }
     if (!endsWithClosingTag(file)) fail(file, "truncated .vtp file: it does not end with </VTKFile>");
-    io::checkVtpHeader(file);
-    if (std::string why = io::checkAppendedData(file); !why.empty()) fail(file, "corrupt .vtp file: " + why);
+    const io::VtpLayout layout = io::checkVtpHeader(file);
+    io::checkBinaryHeaders(file, layout);
     const std::string text = withoutStringArrays(file);
     reader->ReadFromInputStringOn();
     reader->SetInputString(text);

@@ -148,8 +148,27 @@ TEST(HostileInput, HugeCompressionBlockSizeIsRefusedBeforeVtkAllocatesIt) {
     }
     c.write("0/particles.vtp", text);
     std::string m = inputErrorOf(c, false);
-    EXPECT_TRUE(contains(m, "0/particles.vtp: corrupt .vtp file: array 'TimeValue': compression block size "
+    EXPECT_TRUE(contains(m, "0/particles.vtp:4: corrupt .vtp file: array 'TimeValue': compression block size "
                             "13835058055282163840 is over 268435456 bytes"))
+        << m;
+}
+
+// Found by vtpFuzzer: with one array's `format` attribute damaged (`f1rmat="appended"`) the size
+// check skipped it as not appended, but VTK reads any array with an offset from the appended
+// block, and a 12 TB request followed from its compression header. The check and VTK now see the
+// same arrays: an offset belongs to format="appended" only.
+TEST(HostileInput, DamagedFormatAttributeHidAnAppendedArrayFromTheSizeCheck) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    std::string text = c.read("0/particles.vtp");
+    const std::size_t polys = text.find("<Polys>");
+    ASSERT_NE(polys, std::string::npos);
+    const std::size_t format = text.find("format=\"appended\"", text.find("Name=\"offsets\"", polys));
+    text.replace(format, 6, "f1rmat");
+    c.write("0/particles.vtp", text);
+    std::string m = inputErrorOf(c, false);
+    EXPECT_TRUE(contains(m, "refused .vtp file: array 'offsets' in <Polys> has an offset but format ''; an offset "
+                            "belongs to format 'appended' only"))
         << m;
 }
 
