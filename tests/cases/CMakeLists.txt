@@ -47,8 +47,15 @@ function(tutorial_quick NAME DIR)
     PASS_REGULAR_EXPRESSION "tutorial quick ok")
 endfunction()
 tutorial_quick(sod shockTube/sod quick/VTK/quick.pvd quick/postProcessing/sample/errors.csv py:quick/sod_profiles.png)
+# The Sod tables' script (README.md and FORMULATIONS.md) at its quick size: two resolutions, two
+# formulations and the regions table of the second.
+tutorial_quick(sodStudy shockTube/sod sodStudy.md "line:sodStudy.md:| 900 | 0.00" "line:sodStudy.md:| `{type: disph}` | 0.00"
+  "py:line:sodStudy.md:| formulation | P over the contact")
+set_tests_properties(tutorial_quick_sodStudy PROPERTIES ENVIRONMENT ALLRUN=Allstudy)
 tutorial_quick(stillTank freeSurface/stillTank quick/VTK/quick.pvd py:quick/stillTank.png)
 tutorial_quick(damBreak freeSurface/damBreak runs/a20/VTK/a20.pvd py:damBreak.png)
+tutorial_quick(damBreak3D freeSurface/damBreak3D quick/VTK/quick.pvd quick/postProcessing/obstaclePressure/0/Pressure.csv
+  quick/postProcessing/waterDepth/0/depth.csv py:quick/damBreak3D_probes.png png:quick/damBreak3D.png)
 tutorial_quick(hydrostaticColumn freeSurface/hydrostaticColumn runs/standardSPH/VTK/standardSPH.pvd
   runs/standardSPH-hydrostatic/VTK/standardSPH-hydrostatic.pvd py:column_profiles.png)
 tutorial_quick(twoFluids multiMaterial/twoFluids quick/VTK/quick.pvd py:quick/twoFluids.md)
