@@ -130,6 +130,9 @@ std::string checkArray(HeaderWords& words, bool compressed, bool boundedRatio) {
         return fmt::format("compression header claims {} blocks, more than the file holds", n);
     }
     if (lastSize > blockSize) return "last block is larger than the block size";
+    // VTK takes the data's size as n * block size - block size + last size: with no blocks that
+    // wraps round to 2^64 and it reads a block that does not exist (vtpFuzzer, a null read).
+    if (n == 0 && lastSize != 0) return fmt::format("no blocks, but a last block of {} bytes", lastSize);
     if (blockSize > maxBlockSize) return fmt::format("compression block size {} is over {} bytes", blockSize, maxBlockSize);
     std::uint64_t total = 0;
     for (std::uint64_t b = 0; b < n; ++b) {

@@ -172,6 +172,21 @@ TEST(HostileInput, DamagedFormatAttributeHidAnAppendedArrayFromTheSizeCheck) {
         << m;
 }
 
+// Found by vtpFuzzer: a compression header with no blocks but a last-block size made VTK 9.1's
+// reader compute the data's size as 0 - block size + last size, wrap round and read a block that
+// does not exist (a null read in vtkXMLDataParser::ReadBlock).
+TEST(HostileInput, CompressionHeaderWithNoBlocksButALastBlockReadANullBlock) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    std::string text = c.read("0/particles.vtp");
+    const std::size_t data = text.find('_', text.find("<AppendedData")) + 1; // TimeValue: offset 0
+    for (int b = 0; b < 8; ++b) text[data + b] = 0;                           // number of blocks: 0
+    c.write("0/particles.vtp", text);
+    std::string m = inputErrorOf(c, false);
+    EXPECT_TRUE(contains(m, "0/particles.vtp:4: corrupt .vtp file: array 'TimeValue': no blocks, but a last block of 8 bytes"))
+        << m;
+}
+
 // Found by vtpFuzzer: an appended FieldUnits string array whose NumberOfTuples does not match
 // its data made VTK 9.1's reader read freed memory (ASan: heap-use-after-free in
 // vtkXMLReader::ReadArrayValues). The reader now hands VTK the file without its string arrays
