@@ -161,15 +161,19 @@ void checkBinaryHeaders(const std::filesystem::path& file, const VtpLayout& layo
     in.seekg(0, std::ios::end);
     const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
 
-    // VTK's appended data begin after the first '_' that follows the <AppendedData> tag.
+    // Where VTK's parser puts the appended data: from the element's '<' to the first '>', past
+    // white space, and one character more, which it takes to be the '_' without looking. The
+    // check insists on the '_': any other character there moves VTK's offsets and not ours.
     std::uint64_t start = 0;
-    if (layout.appendedTagEnd != 0) {
-        in.seekg(static_cast<std::streamoff>(layout.appendedTagEnd));
+    if (layout.appendedTagStart != 0) {
+        in.seekg(static_cast<std::streamoff>(layout.appendedTagStart));
         char c = 0;
-        std::uint64_t at = layout.appendedTagEnd;
-        while (in.get(c) && c != '_') ++at;
-        if (c != '_') fail(0, "the appended data block is cut off (no '_' after <AppendedData>)");
-        start = at + 1;
+        while (in.get(c) && c != '>') {}
+        while (in.get(c) && (c == ' ' || c == '\t' || c == '\n' || c == '\r')) {}
+        if (!in || c != '_') {
+            fail(0, "the appended data do not begin with '_' after <AppendedData ...> and white space");
+        }
+        start = static_cast<std::uint64_t>(in.tellg());
     }
     const bool compressed = !layout.compressor.empty();
     const bool boundedRatio = compressed && layout.compressor.find("LZMA") == std::string::npos;
@@ -177,7 +181,7 @@ void checkBinaryHeaders(const std::filesystem::path& file, const VtpLayout& layo
         const auto bad = [&](const std::string& what) { fail(a.line, fmt::format("array '{}': {}", a.name, what)); };
         std::string why;
         if (a.appended) {
-            if (layout.appendedTagEnd == 0) bad("format 'appended', but the file has no <AppendedData>");
+            if (layout.appendedTagStart == 0) bad("format 'appended', but the file has no <AppendedData>");
             if (a.offset >= size - start) bad(fmt::format("offset {} lies beyond the end of the file", a.offset));
             HeaderWords words(in, size, start + a.offset, layout);
             why = checkArray(words, compressed, boundedRatio);

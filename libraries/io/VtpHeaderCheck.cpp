@@ -264,8 +264,7 @@ void XMLCALL onStart(void* data, const XML_Char* name, const XML_Char** attrs) {
                                         encoding == a.end() ? std::string() : abbreviated(encoding->second)));
         }
         s.layout.appendedBase64 = encoding->second == "base64";
-        s.layout.appendedTagEnd = static_cast<std::uint64_t>(XML_GetCurrentByteIndex(s.parser)) +
-                                  static_cast<std::uint64_t>(XML_GetCurrentByteCount(s.parser));
+        s.layout.appendedTagStart = static_cast<std::uint64_t>(XML_GetCurrentByteIndex(s.parser));
         // Binary follows the tag: the header ends here.
         s.done = true;
         XML_StopParser(s.parser, XML_FALSE);

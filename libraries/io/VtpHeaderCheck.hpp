@@ -29,7 +29,7 @@ struct VtpLayout {
     bool bigEndian = false;
     std::string compressor;         // "" when the data are not compressed
     bool appendedBase64 = false;    // <AppendedData encoding="base64"> (else raw)
-    std::uint64_t appendedTagEnd = 0; // file offset just after the <AppendedData ...> tag; 0: none
+    std::uint64_t appendedTagStart = 0; // file offset of the '<' of <AppendedData ...>; 0: none
     std::vector<BinaryArray> arrays;
 };
 

@@ -187,6 +187,21 @@ TEST(HostileInput, CompressionHeaderWithNoBlocksButALastBlockReadANullBlock) {
         << m;
 }
 
+// Found by vtpFuzzer: text inserted before the '_' that opens the appended data. VTK takes the
+// first character after the tag and its white space to be the '_' without looking, so its offsets
+// counted from elsewhere than the size check's (which looked for the '_'), and it read a
+// compression header of 1.6e9 blocks (a 6.5 GB allocation). The '_' must come first now.
+TEST(HostileInput, TextBeforeTheAppendedUnderscoreMovedVtksOffsets) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    std::string text = c.read("0/particles.vtp");
+    const std::size_t underscore = text.find('_', text.find("<AppendedData"));
+    text.insert(underscore, "NumberOfPoints=\" ");
+    c.write("0/particles.vtp", text);
+    std::string m = inputErrorOf(c, false);
+    EXPECT_TRUE(contains(m, "0/particles.vtp: corrupt .vtp file: the appended data do not begin with '_'")) << m;
+}
+
 // Found by vtpFuzzer: an appended FieldUnits string array whose NumberOfTuples does not match
 // its data made VTK 9.1's reader read freed memory (ASan: heap-use-after-free in
 // vtkXMLReader::ReadArrayValues). The reader now hands VTK the file without its string arrays
