@@ -21,7 +21,10 @@ if [ ! -f "$build/build.ninja" ]; then
 fi
 ninja -C "$build" -j"$jobs"
 # halt_on_error: the first report fails the test; the suppressions are none (every report is a bug).
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=1}
+# fast_unwind_on_malloc=0: full allocation stacks through VTK (built without frame pointers), so
+# that the suppressions of leaks inside VTK itself (tests/fuzz/lsan.supp) can match.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=1:fast_unwind_on_malloc=0}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 # Sanitized code runs 2-5 times slower: a longer per-test limit than the normal suite's.

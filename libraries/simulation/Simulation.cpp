@@ -553,7 +553,11 @@ bool Simulation::run() {
     std::uint64_t stepsAtStart = steps_;
     EtaEstimate eta(control_.endTime, wall0);
     std::string stopReason;
-    while (time_ < control_.endTime * (1 - 1e-14) && (control_.maxSteps == 0 || steps_ < static_cast<std::uint64_t>(control_.maxSteps))) {
+    const auto unfinished = [&] {
+        return time_ < control_.endTime * (1 - 1e-14) &&
+               (control_.maxSteps == 0 || steps_ < static_cast<std::uint64_t>(control_.maxSteps));
+    };
+    while (unfinished()) {
         double until = std::min(control_.endTime, nextWrite);
         double dt = step(until);
         bool wrote = false;
@@ -582,7 +586,11 @@ bool Simulation::run() {
                          blocks_ ? "  " + blocks_->progress(particles_) : std::string(), wrote ? "  [output]" : "");
             lastProgress = now;
         }
-        stopReason = stopRequested(case_.dir());
+        stopReason = stopRequested(case_.dir()); // read (and the stop file removed) even in the last step
+        if (!stopReason.empty() && !unfinished()) {
+            spdlog::info("Stop requested in the last step ({}): the run is complete.", stopReason);
+            stopReason.clear();
+        }
         if (!stopReason.empty()) break;
     }
     if (writes && !outputWrittenAt(time_)) writeOutput(); // the end, unless its output time was just written

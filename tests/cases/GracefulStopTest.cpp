@@ -165,5 +165,21 @@ TEST(GracefulStop, RunReturnsFalseAfterTheStepInWhichTheStopFileAppeared) {
     EXPECT_EQ(series.entries().back().time, sim.time());
 }
 
+// A stop requested in the step that ends the run is no early stop: the run is complete and says
+// so (it used to report "Stopped early" and exit 4), and the stop file is still removed.
+TEST(GracefulStop, StopFileInTheLastStepIsNoEarlyStop) {
+    ThreadGuard threads;
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.replace("system/initDict", "5.5555555555555556e-4", fmt::format("{:.17g}", 1.0 / 900));
+    sod(c, 1, false); // the first step is the last
+    c.initialise();
+    std::ofstream(c.dir() / stopFileName) << "";
+    Case cs(c.dir());
+    Simulation sim(cs);
+    EXPECT_TRUE(sim.run());
+    EXPECT_EQ(sim.steps(), 1u);
+    EXPECT_FALSE(fs::exists(c.dir() / stopFileName));
+}
+
 } // namespace
 } // namespace shizuku::testing
