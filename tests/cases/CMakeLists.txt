@@ -43,7 +43,7 @@ function(tutorial_quick NAME DIR)
   add_test(NAME tutorial_quick_${NAME}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tutorial_quick.sh ${CMAKE_BINARY_DIR}/bin
             ${PROJECT_SOURCE_DIR}/tutorials/${DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/quick/${NAME} ${ARGN})
-  set_tests_properties(tutorial_quick_${NAME} PROPERTIES LABELS tutorial TIMEOUT 180
+  shizuku_test_properties(tutorial_quick_${NAME} PROPERTIES LABELS tutorial TIMEOUT 180
     PASS_REGULAR_EXPRESSION "tutorial quick ok")
 endfunction()
 tutorial_quick(sod shockTube/sod quick/VTK/quick.pvd quick/postProcessing/sample/errors.csv py:quick/sod_profiles.png)

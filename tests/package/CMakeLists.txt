@@ -6,7 +6,7 @@
 # simulated install checks the same two things (the files work, the dependencies exist).
 add_test(NAME package_deb_smoke
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch)
-set_tests_properties(package_deb_smoke PROPERTIES LABELS "package;plugin" TIMEOUT 600
+shizuku_test_properties(package_deb_smoke PROPERTIES LABELS "package;plugin" TIMEOUT 600
   PASS_REGULAR_EXPRESSION "package ok")
 
 # -version of every application: the project version and the git revision it was built from.

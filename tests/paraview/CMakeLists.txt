@@ -21,7 +21,7 @@ if(SHIZUKU_PVPYTHON)
               -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/check_pvd.py -DDIR=${series_dir}
               -DTIMES=${expected_times} -DARRAYS=${expected_arrays}
               -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSeriesCheck.cmake)
-  set_tests_properties(paraview_sample_series PROPERTIES LABELS "paraview" TIMEOUT 300)
+  shizuku_test_properties(paraview_sample_series PROPERTIES LABELS "paraview" TIMEOUT 300)
 else()
   add_test(NAME paraview_sample_series
     COMMAND sh -c "echo 'SKIPPED: pvpython not found (Debian: it is in python3-paraview, not paraview; configure with -DSHIZUKU_PVPYTHON=<path to pvpython>)'; exit 77")
@@ -35,7 +35,7 @@ if(SHIZUKU_PVPYTHON)
             ${SHIZUKU_PVPYTHON} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_pvd.py
             ${CMAKE_BINARY_DIR}/tutorial-runs/sod/VTK/sod.pvd "0,0.05,0.1,0.15,0.2"
             "Velocity,Density,Pressure,InternalEnergy,Mass,SmoothingLength,Id,Material,BalsaraSwitch")
-  set_tests_properties(paraview_sod_tutorial PROPERTIES LABELS "paraview" TIMEOUT 300 FIXTURES_REQUIRED sodOutput)
+  shizuku_test_properties(paraview_sod_tutorial PROPERTIES LABELS "paraview" TIMEOUT 300 FIXTURES_REQUIRED sodOutput)
 else()
   add_test(NAME paraview_sod_tutorial
     COMMAND sh -c "echo 'SKIPPED: pvpython not found (run etc/install-pvpython.sh)'; exit 77")
@@ -49,7 +49,7 @@ if(SHIZUKU_PVPYTHON)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_render.sh ${CMAKE_BINARY_DIR}/bin/shizukuRender
             ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/sod
             ${CMAKE_CURRENT_BINARY_DIR}/render)
-  set_tests_properties(paraview_render_not_blank PROPERTIES LABELS "paraview" TIMEOUT 300
+  shizuku_test_properties(paraview_render_not_blank PROPERTIES LABELS "paraview" TIMEOUT 300
     FIXTURES_REQUIRED sodOutput PASS_REGULAR_EXPRESSION "render ok")
 else()
   add_test(NAME paraview_render_not_blank

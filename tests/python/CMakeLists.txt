@@ -7,7 +7,7 @@ find_program(SHIZUKU_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH
 add_test(NAME python_reader_sod
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_reader.sh ${SHIZUKU_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/python
           ${CMAKE_CURRENT_BINARY_DIR}/scratch ${CMAKE_BINARY_DIR}/tutorial-runs/sod)
-set_tests_properties(python_reader_sod PROPERTIES LABELS "case;python" FIXTURES_REQUIRED sodOutput TIMEOUT 120
+shizuku_test_properties(python_reader_sod PROPERTIES LABELS "case;python" FIXTURES_REQUIRED sodOutput TIMEOUT 120
   PASS_REGULAR_EXPRESSION "reader ok")
 
 # The reader's error for a file that is not a checkpoint, and for a cut-off one.
