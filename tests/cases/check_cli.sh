@@ -74,6 +74,13 @@ check "a shortened step is marked" test -n "$short"
 check "the dt shown is the chosen one, larger than the step taken" \
   awk -v l="$short" 'BEGIN { split(l, a, /dt = | \(this step |, shortened/); exit !(a[2] + 0 > a[3] + 0) }'
 check "progress lines before the run has settled say ETA --" has "$log" "ETA --"
-check "no ETA before the run has settled (a sub-second run)" bash -c '! grep -E "^step.*ETA [0-9]" <<<"$1"' _ "$log"
+# No ETA before 2 s of wall time (EtaEstimate::settleSeconds): asserted when the run took less
+# than that (its "total" stage), which a loaded machine or a sanitizer build need not give.
+wall=$(awk '$1 == "total" { print $2 }' <<<"$log")
+if awk -v w="$wall" 'BEGIN { exit !(w + 0 < 1.5) }'; then
+  check "no ETA before the run has settled (a $wall s run)" bash -c '! grep -E "^step.*ETA [0-9]" <<<"$1"' _ "$log"
+else
+  echo "skipped: no-ETA check (the run took $wall s, more than the 2 s before an ETA)"
+fi
 [ $fail = 0 ] && echo "cli ok"
 exit $fail
