@@ -2,7 +2,7 @@
 """The note's hydrostatic column (tutorials/freeSurface/hydrostaticColumn), one or more runs.
 
 usage: hydrostaticColumn.py OUT_PREFIX LABEL=CASE_DIR [...] [--g 1] [--P0 100] [--rho0 1] [--width 0.5]
-                            [--launched 4]
+                            [--launched 4] [--markdown FILE [--failed LABEL=REASON ...]]
 
 Per run, averaged per particle (by Id) over the outputs with t >= --average times the end time
 (the settling oscillation averages out), and the surface and kinetic energy at every output:
@@ -19,7 +19,8 @@ Per run, averaged per particle (by Id) over the outputs with t >= --average time
 - launched particles (Id < --launched): deviation from the ballistic path in free flight
   (t <= --flight, before they come within the reach of the capped kernel of the surface), the
   lowest height above the top layer they reach, and their height above it at the end.
-Writes OUT_PREFIX_profiles.png and OUT_PREFIX_history.png; prints a table.
+Writes OUT_PREFIX_profiles.png and OUT_PREFIX_history.png; prints a table. With --markdown, also
+the README's table (the runs, then a row per --failed run with its reason) into FILE.
 """
 import argparse
 import glob
@@ -126,7 +127,26 @@ def analyse(case, args):
         lowest.append(above[~free].min() if np.any(~free) else np.nan)
     res["launched_lowest"] = lowest
     res["launched_dev"], res["launched_end"] = dev, ends
+    # The top row: the row's worth of column particles highest up (averaged positions).
+    top = np.argsort(-y[column])[: first["per_row"]]
+    res["top_row"] = tuple(float(np.mean(q[column][top])) for q in (rho, P, rho_exact, P_exact))
     return res
+
+
+def markdown(runs, failed):
+    """The README's table: errors, layer gaps and the top row of each run; the failed runs' reasons."""
+    lines = ["| run | L1 ρ | L1 P | L1 ρ, upper 90 % | L1 P, upper 90 % | gap 1 | gap 2 | gap 3 | bulk | "
+             "top row ρ / P (exact) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for label, r in runs:
+        g = r["top_gaps"]
+        rho, P, rho_x, P_x = r["top_row"]
+        lines.append(f"| {label} | {100 * r['l1_rho']:.1f} % | {100 * r['l1_P']:.1f} % | "
+                     f"{100 * r['l1_rho_upper']:.1f} % | {100 * r['l1_P_upper']:.1f} % | {g[0]:.3f} | {g[1]:.3f} | "
+                     f"{g[2]:.3f} | {r['bulk_gap']:.4f} | {rho:.4f} / {P:.4f} ({rho_x:.6f} / {P_x:.4f}) |")
+    for item in failed:
+        label, reason = item.split("=", 1)
+        lines.append(f"| {label} | {reason} |" + " |" * 8)
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -140,6 +160,8 @@ def main():
     ap.add_argument("--launched", type=int, default=4)
     ap.add_argument("--flight", type=float, default=1.0, help="end of free flight of the launched particles")
     ap.add_argument("--average", type=float, default=0.8, help="average over t >= this fraction of the end time")
+    ap.add_argument("--markdown", help="write the README's table here")
+    ap.add_argument("--failed", action="append", default=[], help="LABEL=REASON of a run that did not finish")
     args = ap.parse_args()
     runs = []
     for item in args.cases:
@@ -159,6 +181,11 @@ def main():
               f"{r['l1_P_upper']:.4f},{gaps[0]:.3f},{gaps[1]:.3f},"
               f"{gaps[2]:.3f},{r['bulk_gap']:.4f},{h[late, 1].mean() - h[0, 1]:+.4f},{ke_early:.3e},"
               f"{h[late, 2].mean():.3e},{r['launched_dev']:.2e},{low},{ends}")
+
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(markdown(runs, args.failed))
+        print(f"table: {args.markdown}")
 
     import matplotlib
 

@@ -57,7 +57,8 @@ tutorial_quick(damBreak freeSurface/damBreak runs/a20/VTK/a20.pvd py:damBreak.pn
 tutorial_quick(damBreak3D freeSurface/damBreak3D quick/VTK/quick.pvd quick/postProcessing/obstaclePressure/0/Pressure.csv
   quick/postProcessing/waterDepth/0/depth.csv py:quick/damBreak3D_probes.png png:quick/damBreak3D.png)
 tutorial_quick(hydrostaticColumn freeSurface/hydrostaticColumn runs/standardSPH/VTK/standardSPH.pvd
-  runs/standardSPH-hydrostatic/VTK/standardSPH-hydrostatic.pvd py:column_profiles.png)
+  runs/standardSPH-hydrostatic/VTK/standardSPH-hydrostatic.pvd py:column_profiles.png
+  "py:line:hydrostaticColumn.md:| standardSPH-hydrostatic | ")
 tutorial_quick(twoFluids multiMaterial/twoFluids quick/VTK/quick.pvd py:quick/twoFluids.md)
 tutorial_quick(squareTest contact/squareTest runs/disph/VTK/disph.pvd py:runs/squareTest.md py:runs/squareTest_history.png)
 tutorial_quick(kelvinHelmholtz instability/kelvinHelmholtz runs/volume_32/VTK/volume_32.pvd py:runs/kelvinHelmholtz.md)
