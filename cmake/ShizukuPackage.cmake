@@ -6,8 +6,9 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ShizukuConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shizuku)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/ShizukuConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/ShizukuLinkFeature.cmake ${CMAKE_BINARY_DIR}/ShizukuLinkFeature.cmake COPYONLY)
 install(FILES ${CMAKE_BINARY_DIR}/ShizukuConfig.cmake ${CMAKE_BINARY_DIR}/ShizukuConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shizuku)
+  ${CMAKE_BINARY_DIR}/ShizukuLinkFeature.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shizuku)
 # The same targets for the build tree, so that a plugin also builds against an uninstalled build
 # (CMAKE_PREFIX_PATH=<build dir>, as the tutorials' Allrun derives it from a build/bin/sphSolve).
 export(EXPORT ShizukuTargets NAMESPACE Shizuku:: FILE ${CMAKE_BINARY_DIR}/ShizukuTargets.cmake)

@@ -1,10 +1,15 @@
 #pragma once
 // Run-time selection tables (OpenFOAM style). One Registry per model family; a model registers
-// its name, a one-line description, its declared parameters and a constructor:
+// its name, a one-line description, its declared parameters and a constructor, in the one form
+// every family uses (at namespace scope, at the bottom of the model's .cpp):
 //
-//   static const bool registered = eosRegistry().add({"idealGas", "P = (γ-1) ρ u",
+//   SHIZUKU_REGISTER(eosRegistry(), {"idealGas", "P = (γ-1) ρ u",
 //       {ParamSpec::real("gamma", 5.0 / 3, "adiabatic index").above(1)},
 //       [](const Params& p) { return std::make_unique<IdealGas>(p.real("gamma")); }});
+//
+// The entry is added while the library is loaded. Nothing has to reference it: every binary
+// links the model libraries with --no-as-needed (cmake/ShizukuLinkFeature.cmake), and the model
+// libraries compile every .cpp of their folders, so a model is its own folder and nothing else.
 //
 // Every registry also enters itself in RegistryIndex, which `sphSolve -list` and `-help` read.
 #include "core/Params.hpp"
@@ -126,3 +131,11 @@ private:
 };
 
 } // namespace shizuku
+
+#define SHIZUKU_REGISTRY_JOIN_(a, b) a##b
+#define SHIZUKU_REGISTRY_JOIN(a, b) SHIZUKU_REGISTRY_JOIN_(a, b)
+// SHIZUKU_REGISTER(registry, entry): adds `entry` to `registry` when the library is loaded. The
+// entry is the braced Registry<...>::Entry (name, description, parameters, constructor).
+#define SHIZUKU_REGISTER(registry, ...)                                                                    \
+    [[maybe_unused]] static const bool SHIZUKU_REGISTRY_JOIN(shizukuRegistered_, __COUNTER__) =            \
+        (registry).add(__VA_ARGS__)

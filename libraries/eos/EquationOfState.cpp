@@ -10,21 +10,9 @@
 
 namespace shizuku {
 
-// Set by each model's registration (one per model file); read below so that linking the library
-// (and calling linkEosLibrary) is enough to have every built-in model registered.
-namespace eosRegistration {
-extern const bool idealGas, isothermal, polytropic, linear, tait, stiffenedGas, tillotson;
-}
-
 EosRegistry& eosRegistry() {
     static EosRegistry registry("eos");
     return registry;
-}
-
-void linkEosLibrary() {
-    using namespace eosRegistration;
-    bool all = idealGas && isothermal && polytropic && linear && tait && stiffenedGas && tillotson;
-    (void)all;
 }
 
 double EquationOfState::adiabaticIndex(double rho, double u) const {

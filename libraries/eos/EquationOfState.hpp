@@ -50,7 +50,4 @@ public:
 using EosRegistry = Registry<EquationOfState>;
 EosRegistry& eosRegistry();
 
-// Links libshizukuEos into a binary even under --as-needed (call from the application).
-void linkEosLibrary();
-
 } // namespace shizuku

@@ -8,13 +8,6 @@
 
 namespace shizuku {
 
-namespace eosRegistration {
-extern const bool idealGas = eosRegistry().add(
-    {"idealGas", "ideal gas: P = (gamma-1) rho u",
-     {ParamSpec::real("gamma", 5.0 / 3.0, "adiabatic index (5/3 monatomic, 7/5 diatomic)").above(1)},
-     [](const Params& p) { return std::make_unique<IdealGas>(p.real("gamma")); }});
-}
-
 double IdealGas::soundSpeed(double, double u) const { return std::sqrt(gamma_ * (gamma_ - 1) * u); }
 
 double IdealGas::internalEnergyFromPressure(double rho, double p) const {
@@ -37,5 +30,10 @@ double IdealGas::densityFromPressure(double p, double u) const {
 }
 
 std::string IdealGas::describe() const { return fmt::format("idealGas (gamma = {:g})", gamma_); }
+
+SHIZUKU_REGISTER(eosRegistry(),
+    {"idealGas", "ideal gas: P = (gamma-1) rho u",
+     {ParamSpec::real("gamma", 5.0 / 3.0, "adiabatic index (5/3 monatomic, 7/5 diatomic)").above(1)},
+     [](const Params& p) { return std::make_unique<IdealGas>(p.real("gamma")); }});
 
 } // namespace shizuku

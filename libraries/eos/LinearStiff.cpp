@@ -8,15 +8,6 @@
 
 namespace shizuku {
 
-namespace eosRegistration {
-extern const bool linear = eosRegistry().add(
-    {"linear", "the note's stiff EOS: P = P0 (rho - rho0) for rho >= rho0, else 0; c = sqrt(P0)",
-     {ParamSpec::requiredReal("rho0", "reference density (P = 0 at and below it)", "kg/m^3").above(0),
-      ParamSpec::requiredReal("P0", "stiffness dP/drho = c^2; choose >~ 100 g H for 1% compression", "m^2/s^2")
-          .above(0)},
-     [](const Params& p) { return std::make_unique<LinearStiff>(p.real("rho0"), p.real("P0")); }});
-}
-
 double LinearStiff::soundSpeed(double, double) const { return std::sqrt(P0_); }
 
 double LinearStiff::densityFromPressure(double p, double u) const {
@@ -29,5 +20,12 @@ double LinearStiff::densityFromPressure(double p, double u) const {
 }
 
 std::string LinearStiff::describe() const { return fmt::format("linear (rho0 = {:g}, P0 = {:g})", rho0_, P0_); }
+
+SHIZUKU_REGISTER(eosRegistry(),
+    {"linear", "the note's stiff EOS: P = P0 (rho - rho0) for rho >= rho0, else 0; c = sqrt(P0)",
+     {ParamSpec::requiredReal("rho0", "reference density (P = 0 at and below it)", "kg/m^3").above(0),
+      ParamSpec::requiredReal("P0", "stiffness dP/drho = c^2; choose >~ 100 g H for 1% compression", "m^2/s^2")
+          .above(0)},
+     [](const Params& p) { return std::make_unique<LinearStiff>(p.real("rho0"), p.real("P0")); }});
 
 } // namespace shizuku

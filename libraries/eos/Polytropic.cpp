@@ -8,14 +8,6 @@
 
 namespace shizuku {
 
-namespace eosRegistration {
-extern const bool polytropic = eosRegistry().add(
-    {"polytropic", "polytrope: P = K rho^gamma (independent of u)",
-     {ParamSpec::requiredReal("K", "polytropic constant", "Pa / (kg/m^3)^gamma").above(0),
-      ParamSpec::real("gamma", 5.0 / 3.0, "polytropic exponent").above(1)},
-     [](const Params& p) { return std::make_unique<Polytropic>(p.real("K"), p.real("gamma")); }});
-}
-
 double Polytropic::pressure(double rho, double) const { return K_ * std::pow(rho, gamma_); }
 
 double Polytropic::soundSpeed(double rho, double) const {
@@ -31,5 +23,11 @@ double Polytropic::densityFromPressure(double p, double u) const {
 }
 
 std::string Polytropic::describe() const { return fmt::format("polytropic (K = {:g}, gamma = {:g})", K_, gamma_); }
+
+SHIZUKU_REGISTER(eosRegistry(),
+    {"polytropic", "polytrope: P = K rho^gamma (independent of u)",
+     {ParamSpec::requiredReal("K", "polytropic constant", "Pa / (kg/m^3)^gamma").above(0),
+      ParamSpec::real("gamma", 5.0 / 3.0, "polytropic exponent").above(1)},
+     [](const Params& p) { return std::make_unique<Polytropic>(p.real("K"), p.real("gamma")); }});
 
 } // namespace shizuku

@@ -8,14 +8,6 @@
 
 namespace shizuku {
 
-namespace eosRegistration {
-extern const bool stiffenedGas = eosRegistry().add(
-    {"stiffenedGas", "stiffened gas: P = (gamma-1) rho u - gamma Pinf",
-     {ParamSpec::requiredReal("gamma", "adiabatic index (water: about 4.4)").above(1),
-      ParamSpec::requiredReal("Pinf", "stiffening pressure (water: about 6e8 Pa)", "Pa").atLeast(0)},
-     [](const Params& p) { return std::make_unique<StiffenedGas>(p.real("gamma"), p.real("Pinf")); }});
-}
-
 double StiffenedGas::soundSpeed(double rho, double u) const {
     return std::sqrt(gamma_ * (pressure(rho, u) + pInf_) / rho);
 }
@@ -43,5 +35,11 @@ double StiffenedGas::densityFromPressure(double p, double u) const {
 std::string StiffenedGas::describe() const {
     return fmt::format("stiffenedGas (gamma = {:g}, Pinf = {:g})", gamma_, pInf_);
 }
+
+SHIZUKU_REGISTER(eosRegistry(),
+    {"stiffenedGas", "stiffened gas: P = (gamma-1) rho u - gamma Pinf",
+     {ParamSpec::requiredReal("gamma", "adiabatic index (water: about 4.4)").above(1),
+      ParamSpec::requiredReal("Pinf", "stiffening pressure (water: about 6e8 Pa)", "Pa").atLeast(0)},
+     [](const Params& p) { return std::make_unique<StiffenedGas>(p.real("gamma"), p.real("Pinf")); }});
 
 } // namespace shizuku

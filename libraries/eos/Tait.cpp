@@ -8,19 +8,6 @@
 
 namespace shizuku {
 
-namespace eosRegistration {
-extern const bool tait = eosRegistry().add(
-    {"tait", "Tait/Cole liquid: P = B ((rho/rho0)^gamma - 1), B = rho0 c0^2 / gamma",
-     {ParamSpec::requiredReal("rho0", "reference density (P = 0 there)", "kg/m^3").above(0),
-      ParamSpec::requiredReal("c0", "sound speed at rho0 (about 10 v_max for weak compressibility)", "m/s")
-          .above(0),
-      ParamSpec::real("gamma", 7.0, "exponent (7 for water)").above(1),
-      ParamSpec::flag("noTension", false, "clamp the pressure at 0 below rho0")},
-     [](const Params& p) {
-         return std::make_unique<Tait>(p.real("rho0"), p.real("c0"), p.real("gamma"), p.flag("noTension"));
-     }});
-}
-
 Tait::Tait(double rho0, double c0, double gamma, bool noTension)
     : rho0_(rho0), c0_(c0), gamma_(gamma), B_(rho0 * c0 * c0 / gamma), noTension_(noTension) {}
 
@@ -47,5 +34,16 @@ std::string Tait::describe() const {
     return fmt::format("tait (rho0 = {:g}, c0 = {:g}, gamma = {:g}{})", rho0_, c0_, gamma_,
                        noTension_ ? ", noTension" : "");
 }
+
+SHIZUKU_REGISTER(eosRegistry(),
+    {"tait", "Tait/Cole liquid: P = B ((rho/rho0)^gamma - 1), B = rho0 c0^2 / gamma",
+     {ParamSpec::requiredReal("rho0", "reference density (P = 0 there)", "kg/m^3").above(0),
+      ParamSpec::requiredReal("c0", "sound speed at rho0 (about 10 v_max for weak compressibility)", "m/s")
+          .above(0),
+      ParamSpec::real("gamma", 7.0, "exponent (7 for water)").above(1),
+      ParamSpec::flag("noTension", false, "clamp the pressure at 0 below rho0")},
+     [](const Params& p) {
+         return std::make_unique<Tait>(p.real("rho0"), p.real("c0"), p.real("gamma"), p.flag("noTension"));
+     }});
 
 } // namespace shizuku

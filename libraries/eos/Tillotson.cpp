@@ -91,12 +91,6 @@ std::unique_ptr<EquationOfState> makeTillotson(const Params& p) {
 
 } // namespace
 
-namespace eosRegistration {
-extern const bool tillotson = eosRegistry().add(
-    {"tillotson", "Tillotson EOS for rock/metal/ice (Melosh 1989 convention), named sets or explicit",
-     tillotsonParams(), makeTillotson});
-}
-
 const TillotsonParameters* tillotsonMaterial(const std::string& name) {
     auto it = materialTable().find(name);
     return it == materialTable().end() ? nullptr : &it->second;
@@ -182,5 +176,9 @@ std::string Tillotson::describe() const {
     if (std::isfinite(pressureFloor_)) s += fmt::format(", pressureFloor = {:g}", pressureFloor_);
     return s + ")";
 }
+
+SHIZUKU_REGISTER(eosRegistry(),
+    {"tillotson", "Tillotson EOS for rock/metal/ice (Melosh 1989 convention), named sets or explicit",
+     tillotsonParams(), makeTillotson});
 
 } // namespace shizuku

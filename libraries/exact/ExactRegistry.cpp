@@ -9,9 +9,6 @@ ExactRegistry& exactRegistry() {
     return registry;
 }
 
-// Referenced by applications so --as-needed keeps the library (and its registrations) linked.
-void linkExactLibrary() {}
-
 namespace {
 
 GasState gasState(const Params& p, const std::string& key) {
@@ -20,7 +17,7 @@ GasState gasState(const Params& p, const std::string& key) {
     return {v[0], v[1], v[2]};
 }
 
-const bool registered = exactRegistry().add(
+SHIZUKU_REGISTER(exactRegistry(),
     {"riemann", "exact Riemann solution of an ideal-gas shock tube along x (Toro ch. 4)",
      {ParamSpec::requiredReals("left", "left state [density, velocity, pressure]"),
       ParamSpec::requiredReals("right", "right state [density, velocity, pressure]"),

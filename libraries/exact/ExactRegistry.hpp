@@ -8,6 +8,5 @@ namespace shizuku {
 
 using ExactRegistry = Registry<ExactSolution>;
 ExactRegistry& exactRegistry();
-void linkExactLibrary();
 
 } // namespace shizuku

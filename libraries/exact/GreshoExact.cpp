@@ -48,7 +48,7 @@ double GreshoExact::value(const std::string& name, const std::array<double, 3>& 
 }
 
 namespace {
-const bool registered = exactRegistry().add(
+SHIZUKU_REGISTER(exactRegistry(),
     {"gresho", "Gresho-Chan vortex: steady rotation in centrifugal balance, uniform density",
      {ParamSpec::real("density", 1.0, "uniform density").above(0),
       ParamSpec::real("p0", 5.0, "pressure at the centre").atLeast(0),

@@ -39,7 +39,7 @@ double HydrostaticColumnExact::value(const std::string& name, const std::array<d
 }
 
 namespace {
-const bool registered = exactRegistry().add(
+SHIZUKU_REGISTER(exactRegistry(),
     {"hydrostaticColumn",
      "the note's column at rest with the linear EOS P = P0 (rho - rho0): rho = rho0 exp(g d / P0) at depth d",
      {ParamSpec::real("rho0", 1.0, "reference density of the linear EOS").above(0),

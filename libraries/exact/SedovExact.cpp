@@ -35,7 +35,7 @@ double SedovExact::value(const std::string& name, const std::array<double, 3>& x
 }
 
 namespace {
-const bool registered = exactRegistry().add(
+SHIZUKU_REGISTER(exactRegistry(),
     {"sedov",
      "Sedov-Taylor point blast into cold uniform gas (self-similar solution, planar/cylindrical/spherical)",
      {ParamSpec::integer("geometry", 3, "1 planar, 2 cylindrical (a 2D case), 3 spherical").atLeast(1).atMost(3),

@@ -25,8 +25,3 @@ void declareCommonFields(Particles& p) {
 }
 
 } // namespace shizuku
-
-namespace shizuku {
-// Referenced by applications so --as-needed keeps the library (and its registrations) linked.
-void linkFormulationsLibrary() {}
-} // namespace shizuku

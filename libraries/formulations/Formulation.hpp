@@ -54,7 +54,6 @@ template <class... V> std::size_t heldBytes(const V&... v) {
 
 using FormulationRegistry = Registry<Formulation>;
 FormulationRegistry& formulationRegistry();
-void linkFormulationsLibrary();
 
 // Fields every formulation needs and writes: the ones doc/architecture.md lists for output ("Output and restart").
 void declareCommonFields(Particles& p);

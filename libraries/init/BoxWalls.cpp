@@ -64,7 +64,7 @@ std::array<double, 3> corner(const Params& p, const std::string& key, int dim) {
     return x;
 }
 
-const bool registered = shapeRegistry().add(
+SHIZUKU_REGISTER(shapeRegistry(),
     {"boxWalls",
      "walls of a box tank: the layer of given thickness around the cavity [min, max), faces optionally open",
      {ParamSpec::requiredReals("min", "lower corner of the cavity (the inner wall surfaces)"),

@@ -1,4 +1,3 @@
 shizuku_library(Init
-  SOURCES Shapes.cpp FieldExpression.cpp ParticleGenerator.cpp BoxWalls.cpp
   DEPENDS Shizuku::core Shizuku::eos
   PRIVATE_DEPENDS PkgConfig::MUPARSER)

@@ -23,6 +23,5 @@ public:
 // Shapes are built knowing the dimension, to check the lengths of their coordinate lists.
 using ShapeRegistry = Registry<Shape, int>;
 ShapeRegistry& shapeRegistry();
-void linkInitLibrary();
 
 } // namespace shizuku

@@ -10,9 +10,6 @@ ShapeRegistry& shapeRegistry() {
     return registry;
 }
 
-// Referenced by applications so --as-needed keeps the library (and its registrations) linked.
-void linkInitLibrary() {}
-
 namespace {
 
 std::array<double, 3> point(const Params& p, const std::string& key, int dim) {
@@ -68,22 +65,23 @@ private:
     int dim_;
 };
 
-const bool registered =
-    shapeRegistry().add({"box", "axis-aligned box [min, max)",
-                         {ParamSpec::requiredReals("min", "lower corner"), ParamSpec::requiredReals("max", "upper corner")},
-                         [](const Params& p, int dim) -> std::unique_ptr<Shape> {
-                             auto lo = point(p, "min", dim), hi = point(p, "max", dim);
-                             for (int k = 0; k < dim; ++k) {
-                                 if (!(hi[k] > lo[k])) throw p.error("max", fmt::format("max[{}] must exceed min[{}]", k, k));
-                             }
-                             return std::make_unique<Box>(lo, hi, dim);
-                         }}) &&
-    shapeRegistry().add({"sphere", "ball of given centre and radius (disc in 2D)",
-                         {ParamSpec::requiredReals("centre", "centre"),
-                          ParamSpec::requiredReal("radius", "radius").above(0)},
-                         [](const Params& p, int dim) -> std::unique_ptr<Shape> {
-                             return std::make_unique<Sphere>(point(p, "centre", dim), p.real("radius"), dim);
-                         }});
+SHIZUKU_REGISTER(shapeRegistry(),
+    {"box", "axis-aligned box [min, max)",
+     {ParamSpec::requiredReals("min", "lower corner"), ParamSpec::requiredReals("max", "upper corner")},
+     [](const Params& p, int dim) -> std::unique_ptr<Shape> {
+         auto lo = point(p, "min", dim), hi = point(p, "max", dim);
+         for (int k = 0; k < dim; ++k) {
+             if (!(hi[k] > lo[k])) throw p.error("max", fmt::format("max[{}] must exceed min[{}]", k, k));
+         }
+         return std::make_unique<Box>(lo, hi, dim);
+     }});
+
+SHIZUKU_REGISTER(shapeRegistry(),
+    {"sphere", "ball of given centre and radius (disc in 2D)",
+     {ParamSpec::requiredReals("centre", "centre"), ParamSpec::requiredReal("radius", "radius").above(0)},
+     [](const Params& p, int dim) -> std::unique_ptr<Shape> {
+         return std::make_unique<Sphere>(point(p, "centre", dim), p.real("radius"), dim);
+     }});
 
 } // namespace
 } // namespace shizuku

@@ -14,9 +14,6 @@ IntegratorRegistry& integratorRegistry() {
     return registry;
 }
 
-// Referenced by applications so --as-needed keeps the library (and its registrations) linked.
-void linkIntegratorsLibrary() {}
-
 ParamList TimeStepSettings::params() {
     // The factors' floor: below it a run takes over 100 times the steps of the defaults while its
     // time-integration error is already far below the spatial one (cfl: 1e-300 ran "with an ETA"

@@ -60,7 +60,6 @@ private:
 
 using IntegratorRegistry = Registry<Integrator>;
 IntegratorRegistry& integratorRegistry();
-void linkIntegratorsLibrary();
 
 // The step particle i allows: the CFL, acceleration and energy criteria and the maxDeltaT cap
 // (infinity where none binds).

@@ -101,7 +101,7 @@ ParamList leapfrogParams() {
     return list;
 }
 
-const bool registered = integratorRegistry().add(
+SHIZUKU_REGISTER(integratorRegistry(),
     {"leapfrog", "kick-drift-kick leapfrog, 2nd order, one rate evaluation per step; optional individual time steps",
      leapfrogParams(),
      [](const Params& p) {

@@ -97,7 +97,7 @@ private:
     }
 };
 
-const bool registered = integratorRegistry().add(
+SHIZUKU_REGISTER(integratorRegistry(),
     {"rk2", "Heun's second-order Runge-Kutta, two rate evaluations per step", TimeStepSettings::params(),
      [](const Params& p) {
          auto integrator = std::make_unique<RungeKutta2>();

@@ -3,7 +3,5 @@ find_package(EXPAT REQUIRED)
 # VTK stays a private dependency: the public headers speak only Particles and std types, so
 # libraries that write output do not inherit VTK's include paths or link line.
 shizuku_library(Io
-  SOURCES AtomicFile.cpp CasePaths.cpp CaseLock.cpp VtkMessages.cpp VtpWriter.cpp VtpReader.cpp BinaryHeaderCheck.cpp
-          VtpHeaderCheck.cpp PvdSeries.cpp CsvWriter.cpp CsvSeries.cpp
   DEPENDS Shizuku::core
   PRIVATE_DEPENDS VTK::CommonCore VTK::CommonDataModel VTK::IOXML fmt::fmt EXPAT::EXPAT)

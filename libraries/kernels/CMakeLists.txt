@@ -1,1 +1,1 @@
-shizuku_library(Kernels SOURCES Kernel.cpp DEPENDS Shizuku::core)
+shizuku_library(Kernels DEPENDS Shizuku::core)

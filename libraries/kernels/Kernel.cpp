@@ -23,23 +23,18 @@ template <class K> std::array<double, 3> ratios() {
     return {computeSupportRatio<K, 1>(), computeSupportRatio<K, 2>(), computeSupportRatio<K, 3>()};
 }
 
+// Indexed by KernelShape, in the order of SHIZUKU_KERNEL_SHAPES.
 const std::array<double, 3>& ratioTable(KernelShape s) {
-    static const std::array<std::array<double, 3>, 4> table = {
-        ratios<kernels::CubicSpline>(), ratios<kernels::QuinticSpline>(), ratios<kernels::WendlandC2>(),
-        ratios<kernels::WendlandC4>()};
+#define SHIZUKU_KERNEL_RATIOS(K) ratios<kernels::K>(),
+    static const std::array<std::array<double, 3>, kernelShapeCount> table = {
+        SHIZUKU_KERNEL_SHAPES(SHIZUKU_KERNEL_RATIOS)};
+#undef SHIZUKU_KERNEL_RATIOS
     return table[static_cast<int>(s)];
 }
 
-template <class K> bool add(KernelShape shape, const char* description) {
-    return kernelRegistry().add(
-        {K::name, description, {}, [shape](const Params&) { return std::make_unique<Kernel>(shape); }});
+template <class K> KernelRegistry::Entry entry(KernelShape shape) {
+    return {K::name, K::description, {}, [shape](const Params&) { return std::make_unique<Kernel>(shape); }};
 }
-
-const bool registered =
-    add<kernels::CubicSpline>(KernelShape::CubicSpline, "M4 cubic spline (Monaghan & Lattanzio 1985)") &&
-    add<kernels::QuinticSpline>(KernelShape::QuinticSpline, "M6 quintic spline") &&
-    add<kernels::WendlandC2>(KernelShape::WendlandC2, "Wendland C2: no pairing instability (Dehnen & Aly 2012)") &&
-    add<kernels::WendlandC4>(KernelShape::WendlandC4, "Wendland C4: no pairing instability, smoother");
 } // namespace
 
 KernelRegistry& kernelRegistry() {
@@ -47,14 +42,17 @@ KernelRegistry& kernelRegistry() {
     return registry;
 }
 
-void linkKernelsLibrary() { (void)registered; }
+// Every shape of SHIZUKU_KERNEL_SHAPES, in the registration form of every family.
+#define SHIZUKU_KERNEL_REGISTER(K) SHIZUKU_REGISTER(kernelRegistry(), entry<kernels::K>(KernelShape::K));
+SHIZUKU_KERNEL_SHAPES(SHIZUKU_KERNEL_REGISTER)
+#undef SHIZUKU_KERNEL_REGISTER
 
 std::string Kernel::name() const {
     switch (shape_) {
-    case KernelShape::CubicSpline: return kernels::CubicSpline::name;
-    case KernelShape::QuinticSpline: return kernels::QuinticSpline::name;
-    case KernelShape::WendlandC2: return kernels::WendlandC2::name;
-    case KernelShape::WendlandC4: return kernels::WendlandC4::name;
+#define SHIZUKU_KERNEL_NAME(K)                                                                                \
+    case KernelShape::K: return kernels::K::name;
+        SHIZUKU_KERNEL_SHAPES(SHIZUKU_KERNEL_NAME)
+#undef SHIZUKU_KERNEL_NAME
     }
     return "?";
 }

@@ -11,7 +11,15 @@
 
 namespace shizuku {
 
-enum class KernelShape { CubicSpline, QuinticSpline, WendlandC2, WendlandC4 };
+// One value per entry of SHIZUKU_KERNEL_SHAPES (kernels/KernelShapes.hpp), named as its struct.
+enum class KernelShape {
+#define SHIZUKU_KERNEL_ENUMERATOR(K) K,
+    SHIZUKU_KERNEL_SHAPES(SHIZUKU_KERNEL_ENUMERATOR)
+#undef SHIZUKU_KERNEL_ENUMERATOR
+};
+#define SHIZUKU_KERNEL_COUNT(K) +1
+inline constexpr int kernelShapeCount = 0 SHIZUKU_KERNEL_SHAPES(SHIZUKU_KERNEL_COUNT);
+#undef SHIZUKU_KERNEL_COUNT
 
 class Kernel {
 public:
@@ -28,7 +36,6 @@ private:
 
 using KernelRegistry = Registry<Kernel>;
 KernelRegistry& kernelRegistry();
-void linkKernelsLibrary();
 
 // W and dW/dr at distance r for support H given through invH = 1/H.
 template <class K, int D> inline double kernelW(double r, double invH) {
@@ -63,11 +70,12 @@ template <class F> decltype(auto) withKernel(const Kernel& kernel, int dim, F&& 
         }
         throw std::logic_error("dimension must be 1, 2 or 3");
     };
+    // One case per shape of SHIZUKU_KERNEL_SHAPES: a switch, as fast as a hand-written one.
     switch (kernel.shape()) {
-    case KernelShape::CubicSpline: return byDim.template operator()<kernels::CubicSpline>();
-    case KernelShape::QuinticSpline: return byDim.template operator()<kernels::QuinticSpline>();
-    case KernelShape::WendlandC2: return byDim.template operator()<kernels::WendlandC2>();
-    case KernelShape::WendlandC4: return byDim.template operator()<kernels::WendlandC4>();
+#define SHIZUKU_KERNEL_CASE(K)                                                                                \
+    case KernelShape::K: return byDim.template operator()<kernels::K>();
+        SHIZUKU_KERNEL_SHAPES(SHIZUKU_KERNEL_CASE)
+#undef SHIZUKU_KERNEL_CASE
     }
     throw std::logic_error("unknown kernel shape");
 }

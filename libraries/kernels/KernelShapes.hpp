@@ -4,6 +4,10 @@
 // The smoothing length h is the kernel's own scale: H = γ_D h, with γ_D chosen so that h is twice
 // the kernel's standard deviation (SWIFT's convention), so η means the same resolution for every
 // kernel. Each shape is a struct with static inline functions so pair loops inline and vectorise.
+//
+// A new shape is a struct here (name, description, norm1..3, f/df or fD/dfD) and one entry in
+// SHIZUKU_KERNEL_SHAPES at the bottom: the KernelShape enum, the dispatch to the templated pair
+// loops (withKernel), the names, support ratios and registrations are generated from that list.
 #include <cmath>
 
 namespace shizuku::kernels {
@@ -18,6 +22,7 @@ inline double pow5(double x) { return pow4(x) * x; }
 // M4 cubic spline, f(q) = (1-q)³ - 4(1/2-q)³ (positive parts), so f(0) = 1/2.
 struct CubicSpline {
     static constexpr const char* name = "cubicSpline";
+    static constexpr const char* description = "M4 cubic spline (Monaghan & Lattanzio 1985)";
     static constexpr double norm1 = 8.0 / 3.0, norm2 = 80.0 / (7.0 * M_PI), norm3 = 16.0 / M_PI;
     static inline double f(double q) {
         using namespace detail;
@@ -34,6 +39,7 @@ struct CubicSpline {
 // M6 quintic spline.
 struct QuinticSpline {
     static constexpr const char* name = "quinticSpline";
+    static constexpr const char* description = "M6 quintic spline";
     static constexpr double norm1 = 243.0 / 40.0, norm2 = 15309.0 / (478.0 * M_PI),
                             norm3 = 2187.0 / (40.0 * M_PI);
     static inline double f(double q) {
@@ -51,6 +57,7 @@ struct QuinticSpline {
 // Wendland C2. In 1D the C2 function of one dimension, (1-q)^3 (1+3q); in 2D/3D (1-q)^4 (1+4q).
 struct WendlandC2 {
     static constexpr const char* name = "wendlandC2";
+    static constexpr const char* description = "Wendland C2: no pairing instability (Dehnen & Aly 2012)";
     static constexpr double norm1 = 5.0 / 4.0, norm2 = 7.0 / M_PI, norm3 = 21.0 / (2.0 * M_PI);
     template <int D> static inline double fD(double q) {
         using namespace detail;
@@ -69,6 +76,7 @@ struct WendlandC2 {
 // Wendland C4. 1D: (1-q)^5 (1+5q+8q²); 2D/3D: (1-q)^6 (1+6q+35q²/3).
 struct WendlandC4 {
     static constexpr const char* name = "wendlandC4";
+    static constexpr const char* description = "Wendland C4: no pairing instability, smoother";
     static constexpr double norm1 = 3.0 / 2.0, norm2 = 9.0 / M_PI, norm3 = 495.0 / (32.0 * M_PI);
     template <int D> static inline double fD(double q) {
         using namespace detail;
@@ -100,3 +108,7 @@ template <class K, int D> constexpr double norm() {
 }
 
 } // namespace shizuku::kernels
+
+// The one list of kernel shapes, by struct name in shizuku::kernels (see the top of this file).
+// X(Shape) is expanded once per shape, in this order (KernelShape's values follow it).
+#define SHIZUKU_KERNEL_SHAPES(X) X(CubicSpline) X(QuinticSpline) X(WendlandC2) X(WendlandC4)

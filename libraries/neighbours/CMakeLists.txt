@@ -1,5 +1,4 @@
 shizuku_library(Neighbours
-  SOURCES Domain.cpp CellGrid.cpp NeighbourSearch.cpp NeighbourSettings.cpp SmoothingLength.cpp
   DEPENDS Shizuku::core Shizuku::kernels)
 # sqrt without errno: otherwise every std::sqrt is a possible library call that writes memory,
 # and no pair loop vectorises (results are unchanged: sqrt is correctly rounded either way).

@@ -7,7 +7,4 @@ EffectRegistry& effectRegistry() {
     return registry;
 }
 
-// Referenced by applications so --as-needed keeps the library (and its registrations) linked.
-void linkPhysicsLibrary() {}
-
 } // namespace shizuku

@@ -50,6 +50,5 @@ public:
 // Effects are built knowing the dimension (to check vectors such as g against it).
 using EffectRegistry = Registry<Effect, int>;
 EffectRegistry& effectRegistry();
-void linkPhysicsLibrary();
 
 } // namespace shizuku

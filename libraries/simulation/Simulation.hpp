@@ -151,8 +151,4 @@ private:
     bool initialised_ = false;
 };
 
-// Links every built-in model library into the binary (the linker's --as-needed would otherwise
-// drop libraries that are only used through their self-registering objects).
-void linkBuiltinModels();
-
 } // namespace shizuku

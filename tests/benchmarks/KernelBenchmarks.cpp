@@ -108,7 +108,6 @@ BENCHMARK(BM_SmoothingLength)->Arg(32)->Unit(benchmark::kMillisecond);
 
 // One full rate evaluation of a 3D box of 32³ particles, per stage through the run's own timers.
 void BM_RateEvaluation(benchmark::State& state, const char* formulation, int dim, int perSide) {
-    linkBuiltinModels();
     spdlog::set_level(spdlog::level::warn);
     auto dir = bench::writeBoxCase(dim, perSide, formulation, dim == 3 ? 1.2348 : 1.2);
     Case c(dir);

@@ -264,7 +264,6 @@ void coreCheck() {
 } // namespace
 
 int main(int argc, char** argv) {
-    linkBuiltinModels();
     CLI::App app{"Shizuku whole-case throughput benchmark (uniform periodic box)"};
     int dim = 3, perSide = 64, steps = 10, repeat = 3;
     std::string formulation = "standardSPH", kernel = "cubicSpline";

@@ -7,7 +7,7 @@ shizuku_test(test_cases SOURCES SodTest.cpp CaseErrorsTest.cpp EffectsTest.cpp R
 # The installed binaries: every built-in model is visible (the --as-needed linker trap), and the
 # Sod tutorial runs from its Allrun script.
 add_test(NAME builtin_models_registered
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_registered.sh $<TARGET_FILE:sphSolve>)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_registered.sh $<TARGET_FILE:sphSolve> ${PROJECT_SOURCE_DIR}/libraries)
 set_tests_properties(builtin_models_registered PROPERTIES LABELS "case")
 
 # The Sod tutorial as a user runs it: its Allrun script with the built binaries on PATH, in a

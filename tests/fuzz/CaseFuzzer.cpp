@@ -54,7 +54,6 @@ std::vector<std::string> splitSections(const std::string& text) {
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
     spdlog::set_level(spdlog::level::off);
-    linkBuiltinModels();
     // One directory per process (libFuzzer -jobs/-fork run several), in memory where possible.
     fs::path base = fs::exists("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
     caseDir = base / ("shizuku-fuzz-" + std::to_string(getpid())) / "case";

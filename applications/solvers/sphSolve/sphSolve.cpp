@@ -71,9 +71,6 @@ void loadCasePlugins(const fs::path& caseDir, bool named) {
 } // namespace
 
 int main(int argc, char** argv) {
-    linkBuiltinModels();
-    linkInitLibrary();
-    linkExactLibrary();
     setupLogging();
     CLI::App app{"sphSolve: run a Shizuku SPH case directory", "sphSolve"};
     std::string caseDir = ".";

@@ -20,8 +20,6 @@
 using namespace shizuku;
 
 int main(int argc, char** argv) {
-    linkBuiltinModels();
-    linkInitLibrary();
     setupLogging();
     CLI::App app{"sphInit: build initial particles from system/initDict into 0/particles.vtp", "sphInit"};
     useOpenFoamStyleHelp(app);

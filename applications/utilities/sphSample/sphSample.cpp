@@ -89,7 +89,6 @@ std::string readText(const fs::path& file) {
 } // namespace
 
 int main(int argc, char** argv) {
-    linkExactLibrary();
     CLI::App app{"sphSample: errors of a case's output against an exact solution", "sphSample"};
     useOpenFoamStyleHelp(app);
     std::string caseDir = ".";

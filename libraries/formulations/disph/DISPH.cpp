@@ -159,7 +159,7 @@ void DISPH::computeRates(StepContext& ctx) {
 }
 
 namespace {
-const bool registered = formulationRegistry().add(
+SHIZUKU_REGISTER(formulationRegistry(),
     {"disph", "pressure-energy DISPH for the ideal gas (doc/science.md §2.2)",
      {ParamSpec::real("pressureFloor", 0, "lower bound on P (0: none; then q <= 0 or P <= 0 stops the run)")
           .atLeast(0),

@@ -65,7 +65,7 @@ void StandardSPH::computeRates(StepContext& ctx) {
 }
 
 namespace {
-const bool registered = formulationRegistry().add(
+SHIZUKU_REGISTER(formulationRegistry(),
     {"standardSPH", "density-energy SPH with grad-h terms (doc/science.md §2.1)", {},
      [](const Params&) { return std::make_unique<StandardSPH>(); }});
 } // namespace

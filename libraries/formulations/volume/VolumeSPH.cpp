@@ -149,7 +149,7 @@ std::string VolumeSPH::statistics() const {
 }
 
 namespace {
-const bool registered = formulationRegistry().add(
+SHIZUKU_REGISTER(formulationRegistry(),
     {"volume", "the note's volume-element SPH: evolved V, any EOS, P = 0 allowed (doc/science.md §2.4)",
      {ParamSpec::word("divergence", "note",
                       "note: div v = -sum V_j v_ij.grad W (the note's eq. 9, sign corrected); normalised: times f_i / sum V W, "

@@ -329,7 +329,7 @@ std::string YDISPH::statistics() const {
 }
 
 namespace {
-const bool registered = formulationRegistry().add(
+SHIZUKU_REGISTER(formulationRegistry(),
     {"ydisph", "Y = pV DISPH for any EOS with EOS reconciliation of Y (doc/science.md §2.3, §2.5)",
      {ParamSpec::real("alpha", 1, "force weight Z = p^alpha V: 1 the note's form, -> 0 tends to volume SPH")
           .atLeast(0).atMost(1),

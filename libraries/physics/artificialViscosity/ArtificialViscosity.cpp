@@ -140,7 +140,7 @@ void ArtificialViscosity::addRates(StepContext& ctx) {
 }
 
 namespace {
-const bool registered = effectRegistry().add(
+SHIZUKU_REGISTER(effectRegistry(),
     {"artificialViscosity",
      "Monaghan (1997) signal-velocity artificial viscosity with optional Balsara switch",
      {ParamSpec::real("alpha", 1.0, "viscosity coefficient (its maximum when alphaMin is given)").atLeast(0).atMost(10),

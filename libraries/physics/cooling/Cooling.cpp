@@ -74,7 +74,7 @@ private:
     EnergyLedger ledger_;
 };
 
-const bool registered = effectRegistry().add(
+SHIZUKU_REGISTER(effectRegistry(),
     {"cooling",
      "power-law cooling Lambda = rate rho^a u^b acting on u - uFloor; du/dt -= (Lambda/rho)(1 - uFloor/u); the removed "
      "energy enters the budget as +potential",

@@ -223,7 +223,7 @@ void DensityDiffusion::diffusionPass(const StepContext& ctx, const double* const
 }
 
 namespace {
-const bool registered = effectRegistry().add(
+SHIZUKU_REGISTER(effectRegistry(),
     {"densityDiffusion",
      "delta-SPH density diffusion (Molteni & Colagrossi 2009 / Antuono et al. 2010) on an evolved volume",
      {ParamSpec::real("delta", 0.1, "diffusion coefficient delta (0.1 is the usual choice)").atLeast(0).atMost(1),

@@ -39,7 +39,7 @@ private:
     EnergyLedger ledger_;
 };
 
-const bool registered = effectRegistry().add(
+SHIZUKU_REGISTER(effectRegistry(),
     {"heating", "constant specific heating rate du/dt += rate; the injected energy enters the budget as -potential",
      {ParamSpec::requiredReal("rate", "specific heating rate Gamma_heat", "J/(kg s)")},
      [](const Params& p, int) -> std::unique_ptr<Effect> {

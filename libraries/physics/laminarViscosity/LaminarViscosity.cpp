@@ -164,7 +164,7 @@ double LaminarViscosity::maxTimestep(const StepContext& ctx) const {
 
 namespace {
 
-const bool registered = effectRegistry().add(
+SHIZUKU_REGISTER(effectRegistry(),
     {"laminarViscosity",
      "physical viscosity of a Newtonian fluid, constant nu (Morris, Fox & Zhu 1997), optional no-slip walls",
      {ParamSpec::real("nu", 1.0e-6, "kinematic viscosity (water at 20 C: 1.0e-6)", "m^2/s").above(0).atMost(1e6),

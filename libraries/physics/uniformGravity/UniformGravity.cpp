@@ -57,7 +57,7 @@ private:
     std::array<double, 3> g_;
 };
 
-const bool registered = effectRegistry().add(
+SHIZUKU_REGISTER(effectRegistry(),
     {"uniformGravity", "uniform gravitational acceleration g; adds the potential energy -m g.x to the budget",
      {ParamSpec::requiredReals("g", "acceleration vector, one component per dimension", "m/s^2")},
      [](const Params& p, int dim) -> std::unique_ptr<Effect> {

@@ -131,7 +131,7 @@ void Walls::constrainRates(StepContext& ctx) {
 
 namespace {
 
-const bool registered = effectRegistry().add(
+SHIZUKU_REGISTER(effectRegistry(),
     {"walls",
      "fixed wall particles of one material with the pressure of Adami, Hu & Adams (2012); they never move",
      {ParamSpec::requiredWord("material", "the material of the wall particles (constant/materials)"),

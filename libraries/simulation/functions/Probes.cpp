@@ -287,7 +287,7 @@ void Probes::sample(const Simulation& sim) {
 }
 
 namespace {
-const bool registered = runFunctionRegistry().add(
+SHIZUKU_REGISTER(runFunctionRegistry(),
     {"probes", "fields interpolated at points and water-depth gauges, written to postProcessing/<name>/<t0>/",
      probeParams(), [](const Params& p, const FunctionSetup& setup) -> std::unique_ptr<RunFunction> {
          return std::make_unique<Probes>(p, setup);

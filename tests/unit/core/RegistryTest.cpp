@@ -214,3 +214,32 @@ TEST(Registry, FunctionStaticRegistryIsListed) {
     EXPECT_TRUE(RegistryIndex::instance().hasFamily("testEos"));
     EXPECT_EQ(RegistryIndex::instance().models("testEos").size(), 2u);
 }
+
+// SHIZUKU_REGISTER, the one registration form: entries are in the registry before main runs,
+// two in one file do not collide (each gets its own hidden name), and a second registration of
+// a name fails as add() does.
+namespace {
+TestRegistry& macroRegistry() {
+    static TestRegistry r("macroFamily");
+    return r;
+}
+SHIZUKU_REGISTER(macroRegistry(), {"tait", "first entry of this file", {ParamSpec::real("gamma", 7, "exponent")},
+                                   [](const Params& p) {
+                                       auto m = std::make_unique<Tait>();
+                                       m->value = p.real("gamma");
+                                       return m;
+                                   }});
+SHIZUKU_REGISTER(macroRegistry(), {"idealGas", "second entry of this file", {},
+                                   [](const Params&) { return std::make_unique<IdealGas>(); }});
+} // namespace
+
+TEST(RegisterMacro, AddsEveryEntryOfAFileBeforeMain) {
+    EXPECT_EQ(macroRegistry().names(), (std::vector<std::string>{"idealGas", "tait"}));
+    auto m = macroRegistry().create(dict("type: tait\ngamma: 5\n"));
+    EXPECT_EQ(m->kind(), "tait");
+    EXPECT_DOUBLE_EQ(m->value, 5);
+    ASSERT_TRUE(RegistryIndex::instance().hasFamily("macroFamily"));
+    EXPECT_EQ(RegistryIndex::instance().models("macroFamily").size(), 2u);
+    auto e = expectThrow<std::logic_error>([] { macroRegistry().add({"tait", "again", {}, nullptr}); });
+    EXPECT_TRUE(shizuku::test::contains(e.what(), "macroFamily 'tait' registered twice")) << e.what();
+}

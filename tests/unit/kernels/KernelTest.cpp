@@ -318,7 +318,6 @@ TEST(Kernel, Names) {
 }
 
 TEST(KernelRegistry, ContainsTheFourShapes) {
-    linkKernelsLibrary();
     auto names = kernelRegistry().names();
     for (const char* n : {"cubicSpline", "quinticSpline", "wendlandC2", "wendlandC4"}) {
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;

@@ -51,7 +51,7 @@ private:
 };
 
 // Runs when the library is dlopen()ed, before the case's materials are read.
-const bool registered = shizuku::eosRegistry().add(
+SHIZUKU_REGISTER(shizuku::eosRegistry(),
     {"murnaghan", "Murnaghan solid/liquid: P = (K0/n) ((rho/rho0)^n - 1), K = K0 + n P (plugin)",
      {shizuku::ParamSpec::requiredReal("rho0", "reference density (P = 0 there)", "kg/m^3").above(0),
       shizuku::ParamSpec::requiredReal("K0", "bulk modulus at rho0", "Pa").above(0),
