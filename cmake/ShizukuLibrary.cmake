@@ -12,6 +12,10 @@ include(${CMAKE_CURRENT_LIST_DIR}/ShizukuLinkFeature.cmake)
 
 function(shizuku_library NAME)
   cmake_parse_arguments(ARG "NOT_INSTALLED" "" "DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "shizuku_library(${NAME}): unknown arguments '${ARG_UNPARSED_ARGUMENTS}'. Sources are not "
+                        "listed: every .cpp of the folder and its subfolders is compiled (a SOURCES list is no longer read)")
+  endif()
   set(target shizuku${NAME})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
   if(NOT sources)
