@@ -25,6 +25,14 @@ inline std::vector<std::string> openFoamStyleArgs(int argc, char** argv, const s
     return out;
 }
 
+// `-help` alone is CLI11's help; `-help WHAT ...` (a word follows) is the application's own help
+// option `helpOption` (sphSolve's "--help-model": -help eos tait, -help controlDict).
+inline void helpWithArgumentsTo(std::vector<std::string>& args, const std::string& helpOption) {
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+        if (args[i] == "--help" && args[i + 1][0] != '-') args[i] = helpOption;
+    }
+}
+
 // The help lists each option as the user types it: "-case DIR", not "-c,--case TEXT". An option
 // whose first long name is in `shownAs` is listed under that name instead (sphSolve's
 // "--help-model" is typed "-help FAMILY NAME").

@@ -80,6 +80,26 @@ ParamSpec ParamSpec::words(std::string name, std::vector<std::string> def, std::
     return s;
 }
 
+ParamSpec ParamSpec::flags(std::string name, std::string absent, std::string description) {
+    ParamSpec s = words(std::move(name), {}, std::move(description));
+    s.kind = Kind::Flags;
+    s.defaultNote = std::move(absent);
+    return s;
+}
+
+ParamSpec ParamSpec::model(std::string name, std::string family, std::string description) {
+    ParamSpec s = dict(std::move(name), {}, std::move(description));
+    s.family = std::move(family);
+    s.required = true;
+    return s;
+}
+
+ParamSpec ParamSpec::dicts(std::string name, std::vector<ParamSpec> sub, std::string description) {
+    ParamSpec s = dict(std::move(name), std::move(sub), std::move(description));
+    s.list = true;
+    return s;
+}
+
 ParamSpec ParamSpec::dict(std::string name, std::vector<ParamSpec> sub, std::string description) {
     ParamSpec s;
     s.name = std::move(name);
@@ -97,13 +117,17 @@ std::string ParamSpec::kindName() const {
     case Kind::Flag: return "bool";
     case Kind::Reals: return "list of reals";
     case Kind::Words: return "list of words";
-    case Kind::Dict: return "dictionary";
+    case Kind::Flags: return "list of bools";
+    case Kind::Dict:
+        if (!family.empty()) return family + " {type: ...}";
+        return list ? "list of dicts" : "dictionary";
     }
     return "?";
 }
 
 std::string ParamSpec::defaultText() const {
     if (required) return "required";
+    if (!defaultNote.empty()) return defaultNote;
     switch (kind) {
     // NaN marks "no fixed default" (e.g. a Tillotson coefficient taken from a named material).
     case Kind::Real: return std::isnan(realDefault) ? std::string("unset") : fmt::format("{:g}", realDefault);
@@ -112,7 +136,8 @@ std::string ParamSpec::defaultText() const {
     case Kind::Flag: return realDefault != 0 ? "true" : "false";
     case Kind::Reals: return fmt::format("[{}]", fmt::join(realsDefault, ", "));
     case Kind::Words: return fmt::format("[{}]", fmt::join(wordsDefault, ", "));
-    case Kind::Dict: return "absent (off)";
+    case Kind::Flags: return "[]";
+    case Kind::Dict: return list ? "[]" : "absent (off)";
     }
     return "";
 }
@@ -221,6 +246,11 @@ std::vector<std::string> Params::words(const std::string& name) const {
     return dict_.get<std::vector<std::string>>(name, s.wordsDefault);
 }
 
+std::vector<bool> Params::flags(const std::string& name, std::vector<bool> def) const {
+    spec(name);
+    return dict_.get<std::vector<bool>>(name, def);
+}
+
 bool Params::given(const std::string& name) const { return dict_.has(name); }
 
 Params Params::sub(const std::string& name) const {
@@ -238,7 +268,8 @@ std::string describeParams(const ParamList& specs) {
         std::string r = s.rangeText();
         if (!r.empty()) out += "  (" + r + ")";
         out += "\n      " + s.description + "\n";
-        if (s.kind == Kind::Dict) {
+        if (!s.family.empty()) out += fmt::format("      (its parameters: -help {} NAME)\n", s.family);
+        if (s.kind == Kind::Dict && !s.sub.empty()) {
             // The nested parameters, indented under their dictionary.
             std::string inner = describeParams(s.sub);
             std::size_t pos = 0;
@@ -251,6 +282,19 @@ std::string describeParams(const ParamList& specs) {
         }
     }
     return out;
+}
+
+std::vector<std::string> paramNames(const ParamList& specs) {
+    std::vector<std::string> names;
+    for (const auto& s : specs) names.push_back(s.name);
+    return names;
+}
+
+const ParamList& subParams(const ParamList& specs, const std::string& name) {
+    for (const auto& s : specs) {
+        if (s.name == name && s.kind == Kind::Dict) return s.sub;
+    }
+    throw std::logic_error(fmt::format("no nested dictionary '{}' is declared", name));
 }
 
 } // namespace shizuku

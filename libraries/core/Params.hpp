@@ -11,7 +11,7 @@
 namespace shizuku {
 
 struct ParamSpec {
-    enum class Kind { Real, Integer, Word, Flag, Reals, Words, Dict };
+    enum class Kind { Real, Integer, Word, Flag, Reals, Words, Flags, Dict };
     std::string name;
     Kind kind = Kind::Real;
     std::string description;
@@ -26,6 +26,9 @@ struct ParamSpec {
     bool minOpen = false, maxOpen = false;
     std::vector<std::string> choices; // for words
     std::vector<ParamSpec> sub;       // for a nested dictionary: its own parameters
+    std::string family;               // for a model selection: the registry family
+    std::string defaultNote;          // what an absent key means where no fixed value does
+    bool list = false;                // a Dict kind: a list of such dictionaries
 
     // Fluent builders: ParamSpec::real("gamma", 1.4, "adiabatic index").above(1)
     static ParamSpec real(std::string name, double def, std::string description, std::string units = "");
@@ -40,9 +43,19 @@ struct ParamSpec {
                            std::string units = "");
     static ParamSpec requiredReals(std::string name, std::string description, std::string units = "");
     static ParamSpec words(std::string name, std::vector<std::string> def, std::string description);
+    // A list of bools, e.g. `periodic: [true, false]`; `absent` says what leaving it out means.
+    static ParamSpec flags(std::string name, std::string absent, std::string description);
     // An optional nested dictionary with its own declared parameters, e.g.
     // `integrator: {type: leapfrog, individualTimeSteps: {maxLevels: 10}}`; absent means off.
     static ParamSpec dict(std::string name, std::vector<ParamSpec> sub, std::string description);
+    // A required nested dictionary that selects a model, `{type: NAME, ...}`, read by the
+    // family's registry (its parameters: -help FAMILY NAME).
+    static ParamSpec model(std::string name, std::string family, std::string description);
+    // A list of nested dictionaries, each with the parameters `sub` (e.g. initDict's regions).
+    static ParamSpec dicts(std::string name, std::vector<ParamSpec> sub, std::string description);
+    ParamSpec& require() { required = true; return *this; }
+    // -help shows `note` as the default: for a default computed at run time ("cores / threads").
+    ParamSpec& absentMeans(std::string note) { defaultNote = std::move(note); return *this; }
 
     ParamSpec& atLeast(double v) { min = v; minOpen = false; return *this; }
     ParamSpec& above(double v) { min = v; minOpen = true; return *this; }
@@ -71,6 +84,7 @@ public:
     bool flag(const std::string& name) const;
     std::vector<double> reals(const std::string& name) const;
     std::vector<std::string> words(const std::string& name) const;
+    std::vector<bool> flags(const std::string& name, std::vector<bool> def) const;
     bool given(const std::string& name) const; // present in the file (not defaulted)
     // The nested dictionary `name` (a Dict parameter) read against its own parameters; an absent
     // one reads as empty (every default). Unknown keys inside it are refused like any other.
@@ -91,5 +105,10 @@ private:
 
 // A printable table of parameters for -help.
 std::string describeParams(const ParamList& specs);
+
+// The names of a parameter list, in order (the valid keys of a declared dictionary).
+std::vector<std::string> paramNames(const ParamList& specs);
+// The parameters of the nested dictionary `name` of a list (a logic_error if it has none).
+const ParamList& subParams(const ParamList& specs, const std::string& name);
 
 } // namespace shizuku

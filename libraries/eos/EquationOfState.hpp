@@ -43,6 +43,13 @@ public:
     // The lowest specific internal energy the model accepts (the lower end of the u search).
     virtual double uMin() const { return 0.0; }
 
+    // Capabilities: what a formulation may rely on, asked of the model instead of its class (so a
+    // plugin EOS with the same property is accepted like the built-in one).
+    // The constant γ where P = (γ-1) ρ u holds exactly for every (ρ, u), i.e. an ideal gas; none
+    // otherwise (also for a constant Γ = ρc²/P that is not of this form, e.g. polytropic).
+    // DISPH needs it: its pressure is (γ-1) q with q = Σ m u W.
+    virtual std::optional<double> constantGamma() const { return std::nullopt; }
+
     // One line for the start-up log, e.g. "idealGas (gamma = 1.4)".
     virtual std::string describe() const = 0;
 };

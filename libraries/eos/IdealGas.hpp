@@ -15,6 +15,7 @@ public:
     double soundSpeed(double rho, double u) const override;
     // γ exactly, also at u = 0 where ρc²/P would be 0/0.
     double adiabaticIndex(double, double) const override { return gamma_; }
+    std::optional<double> constantGamma() const override { return gamma_; }
     double internalEnergyFromPressure(double rho, double p) const override;
     double densityFromPressure(double p, double u) const override;
     std::string describe() const override;

@@ -14,16 +14,21 @@ Materials Materials::fromDictionary(const Dictionary& dict) {
     for (const auto& name : names) {
         if (out.has(name)) throw dict.error(name, fmt::format("material '{}' is defined twice", name));
         Dictionary m = dict.sub(name);
-        // A material has only its eos for now; anything else is a typo or belongs elsewhere.
-        m.expect({"eos"});
+        // Anything outside the declared entries is a typo or belongs elsewhere.
+        const std::vector<std::string> known = paramNames(entryParams());
+        m.expect(known);
         for (const auto& key : m.keys()) {
-            if (key == "eos") continue;
-            throw m.error(key, fmt::format("unknown entry of material '{}'{}. A material has: eos", name,
-                                           didYouMean(key, {"eos"})));
+            if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+            throw m.error(key, fmt::format("unknown entry of material '{}'{}. A material has: {}", name,
+                                           didYouMean(key, known), joinNames(known)));
         }
         out.add(name, eosRegistry().create(m.sub("eos")));
     }
     return out;
+}
+
+ParamList Materials::entryParams() {
+    return {ParamSpec::model("eos", "eos", "the equation of state of the material")};
 }
 
 bool Materials::has(const std::string& name) const {

@@ -9,6 +9,7 @@
 //
 // Materials are numbered in file order, starting at 0.
 #include "core/Dictionary.hpp"
+#include "core/Params.hpp"
 #include "eos/EquationOfState.hpp"
 
 #include <memory>
@@ -26,6 +27,9 @@ class Materials {
 public:
     Materials() = default;
     static Materials fromDictionary(const Dictionary& dict);
+    // The declared keys of one material's entry (constant/materials: `NAME: {eos: {type: ...}}`);
+    // the EOS's own parameters are declared by each EOS (-help eos NAME).
+    static ParamList entryParams();
     std::size_t size() const { return list_.size(); }
     const Material& operator[](std::size_t i) const { return list_.at(i); }
     const EquationOfState& eos(std::size_t i) const { return *list_.at(i).eos; }

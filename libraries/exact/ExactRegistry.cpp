@@ -43,4 +43,23 @@ const bool registered = exactRegistry().add(
      }});
 
 } // namespace
+ParamList sampleDictParams() {
+    return {
+        ParamSpec::model("exact", "exact", "the exact solution the output is compared with"),
+        ParamSpec::dict("profile",
+                        {ParamSpec::word("type", "cartesian", "cartesian: positions as they are; radial: r from a centre",
+                                         {"cartesian", "radial"}),
+                         ParamSpec::reals("centre", {}, "centre of a radial profile (default: the exact solution's centre)")},
+                        "how positions are measured"),
+        ParamSpec::dict("errors",
+                        {ParamSpec::words("fields", {}, "fields to measure (default: every field of the exact solution)"),
+                         ParamSpec::reals("min", {}, "lower corner of the region measured ([rmin] radial; default: everywhere)"),
+                         ParamSpec::reals("max", {}, "upper corner of the region measured ([rmax] radial)"),
+                         ParamSpec::word("weight", "particle", "particle: mean over particles; volume: weighted by m/rho",
+                                         {"particle", "volume"})},
+                        "the L1 errors written to postProcessing/sample/errors.csv")
+            .require(),
+    };
+}
+
 } // namespace shizuku

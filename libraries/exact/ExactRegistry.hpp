@@ -10,4 +10,8 @@ using ExactRegistry = Registry<ExactSolution>;
 ExactRegistry& exactRegistry();
 void linkExactLibrary();
 
+// The declared keys of system/sampleDict (`sphSolve -help sampleDict`), read by sphSample: the
+// exact solution, the profile (cartesian or radial about a centre) and the error window.
+ParamList sampleDictParams();
+
 } // namespace shizuku

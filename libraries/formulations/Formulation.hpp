@@ -24,6 +24,10 @@ public:
 
     // Allocates the fields this formulation needs (once, after the initial particles are read).
     virtual void declareFields(Particles& p) const = 0;
+    // "" if this formulation can run with every material's EOS; otherwise why not, naming the
+    // material (e.g. DISPH needs P = (γ-1) ρ u). Asked before the first evaluation, by the run and
+    // by sphSolve -validate alike (Simulation::checkStartup), through the EOS's capabilities.
+    virtual std::string materialsLimitation(const Materials& materials) const { return ""; }
     // Derives the formulation's own variables from the initial density and energy.
     virtual void initialise(StepContext& ctx) {}
     // Per-particle weights (length p.total()) for the smoothing-length equation.

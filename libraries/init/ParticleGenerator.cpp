@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -26,6 +27,31 @@ void rejectUnknownKeys(const Dictionary& d, const std::vector<std::string>& know
     }
 }
 
+ParamList fieldsParams() {
+    const std::string expression = "a number or an expression in x, y, z (muparser)";
+    return {
+        ParamSpec::requiredWord("Density", "the density: " + expression),
+        ParamSpec::word("Pressure", "", "the pressure (u follows from the EOS): " + expression +
+                                            "; exactly one of Pressure and InternalEnergy"),
+        ParamSpec::word("InternalEnergy", "", "the specific internal energy: " + expression),
+        ParamSpec::words("Velocity", {}, "the velocity, one component per dimension, each " + expression),
+    };
+}
+
+ParamList regionParams() {
+    const double unset = std::numeric_limits<double>::quiet_NaN();
+    return {
+        ParamSpec::word("name", "region<N>", "the region's name in the summary"),
+        ParamSpec::model("shape", "region", "the region's shape"),
+        ParamSpec::real("spacing", unset, "lattice spacing; exactly one of spacing and particleMass").above(0),
+        ParamSpec::real("particleMass", unset, "mass of each particle (the spacing follows from Density at the "
+                                               "region's centre)").above(0),
+        ParamSpec::word("lattice", "cubic", "the arrangement of the points", {"cubic", "hexagonal"}),
+        ParamSpec::requiredWord("material", "a material of constant/materials"),
+        ParamSpec::dict("fields", fieldsParams(), "the initial fields").require(),
+    };
+}
+
 struct RegionFields {
     Dictionary where; // the fields entry, for errors found while filling
     FieldExpression density;
@@ -42,7 +68,7 @@ FieldExpression expression(const Dictionary& d, const std::string& key) {
 
 RegionFields readFields(const Dictionary& region, int dim) {
     Dictionary f = region.sub("fields");
-    rejectUnknownKeys(f, {"Density", "Pressure", "InternalEnergy", "Velocity"}, "fields");
+    rejectUnknownKeys(f, paramNames(fieldsParams()), "fields");
     if (!f.has("Density")) throw f.error("Density", "required: the density of the region");
     bool hasP = f.has("Pressure"), hasU = f.has("InternalEnergy");
     if (hasP == hasU) {
@@ -106,13 +132,19 @@ Lattice readLattice(const Dictionary& region, int dim) {
 
 } // namespace
 
+ParamList initDictParams() {
+    return {ParamSpec::dicts("regions", regionParams(), "the regions, filled in order (an earlier one takes a "
+                                                       "lattice point first)")
+                .require()};
+}
+
 Particles generateParticles(const Dictionary& initDict, int dim, const Materials& materials,
                             std::vector<RegionSummary>* summary) {
     Particles p(dim);
     for (const char* name : {field::velocity}) p.addVector(name, true);
     for (const char* name : {field::mass, field::density, field::pressure, field::internalEnergy})
         p.addScalar(name, true);
-    rejectUnknownKeys(initDict, {"regions"}, "initDict");
+    rejectUnknownKeys(initDict, paramNames(initDictParams()), "initDict");
     auto regions = initDict.list("regions");
     if (regions.empty()) throw initDict.error("regions", "no regions: nothing to fill with particles");
 
@@ -123,8 +155,7 @@ Particles generateParticles(const Dictionary& initDict, int dim, const Materials
     std::vector<int> mat;
     for (std::size_t r = 0; r < regions.size(); ++r) {
         const Dictionary& reg = regions[r];
-        rejectUnknownKeys(reg, {"name", "shape", "spacing", "particleMass", "lattice", "material", "fields"},
-                          "a region");
+        rejectUnknownKeys(reg, paramNames(regionParams()), "a region");
         std::string name = reg.get<std::string>("name", fmt::format("region{}", r));
         auto shape = shapeRegistry().create(reg.sub("shape"), dim);
         int material = materials.index(reg.get<std::string>("material"), reg, "material");

@@ -14,6 +14,7 @@
 // Regions are filled in order; a lattice point inside an earlier region is skipped, so put
 // inclusions (a core, a bubble) before the region that surrounds them.
 #include "core/Dictionary.hpp"
+#include "core/Params.hpp"
 #include "core/Particles.hpp"
 #include "eos/Materials.hpp"
 
@@ -28,6 +29,10 @@ struct RegionSummary {
     double spacing;   // smallest lattice spacing used
     double massMin, massMax;
 };
+
+// The declared keys of system/initDict (`sphSolve -help initDict`): `regions`, a list of regions,
+// each with its shape (-help region NAME), material, spacing or particleMass, lattice and fields.
+ParamList initDictParams();
 
 Particles generateParticles(const Dictionary& initDict, int dim, const Materials& materials,
                             std::vector<RegionSummary>* summary = nullptr);

@@ -38,6 +38,9 @@ public:
     // What the user should know about this effect in this domain ("" if nothing): a warning
     // logged when the case is assembled and repeated under the final report's conservation line.
     virtual std::string domainCaveat(const Domain& domain) const { return ""; }
+    // Checks what this effect names of constant/materials (an InputError at its entry otherwise);
+    // made at start-up, by the run and by sphSolve -validate alike (Simulation::checkStartup).
+    virtual void checkMaterials(const Materials& materials) const {}
     // The largest time step this effect allows (e.g. a heating time scale).
     virtual double maxTimestep(const StepContext& ctx) const { return std::numeric_limits<double>::infinity(); }
     // Individual time steps: an evaluation computes only the particles of ctx.active (the others

@@ -1,12 +1,36 @@
 #include "simulation/Case.hpp"
 
 #include "io/CasePaths.hpp"
+#include "neighbours/NeighbourSettings.hpp"
+#include "neighbours/SmoothingLength.hpp"
 
 #include <fmt/format.h>
 
 namespace shizuku {
 
 namespace fs = std::filesystem;
+
+ParamList domainParams() {
+    return {
+        ParamSpec::requiredReals("min", "lower corner of the box, one entry per dimension"),
+        ParamSpec::requiredReals("max", "upper corner of the box (each above min), one entry per dimension"),
+        ParamSpec::flags("periodic", "[false, ...]", "periodic axes, one entry per dimension"),
+    };
+}
+
+ParamList schemesParams() {
+    return {
+        ParamSpec::integer("dimension", 0, "space dimension").atLeast(1).atMost(3).require(),
+        ParamSpec::model("kernel", "kernel", "the smoothing kernel"),
+        ParamSpec::model("formulation", "formulation", "the SPH formulation"),
+        ParamSpec::model("integrator", "integrator", "the time integrator and its time-step criteria"),
+        ParamSpec::dict("smoothingLength", SmoothingLengthSettings::params(), "the smoothing-length solve")
+            .absentMeans("every key's default"),
+        ParamSpec::dict("neighbourSearch", NeighbourSettings::params(), "the neighbour search")
+            .absentMeans("every key's default"),
+        ParamSpec::dict("domain", domainParams(), "the simulation box").require(),
+    };
+}
 
 Case::Case(const fs::path& dir) : dir_(dir) {
     if (!fs::is_directory(dir)) {
@@ -35,6 +59,12 @@ std::string Case::name() const {
     fs::path p = fs::absolute(dir_).lexically_normal();
     if (p.filename().empty()) p = p.parent_path();
     return p.filename().string();
+}
+
+int Case::dimension() const {
+    const long dim = schemes_.get<long>("dimension");
+    if (dim < 1 || dim > 3) throw schemes_.error("dimension", fmt::format("must be 1, 2 or 3, not {}", dim));
+    return static_cast<int>(dim);
 }
 
 Dictionary Case::initDict() const { return Dictionary::fromFile(file("system/initDict")); }

@@ -6,11 +6,19 @@
 // path of the case is resolved: file() and outputDirectory() keep a run inside its directory
 // (io/CasePaths.hpp), whatever the dictionaries name and whatever links the directory holds.
 #include "core/Dictionary.hpp"
+#include "core/Params.hpp"
 
 #include <filesystem>
 #include <string>
 
 namespace shizuku {
+
+// The declared dictionaries of a case (ASPECT style: declared once, read against the
+// declaration, printed by `sphSolve -help sphSchemes`; system/controlDict's are RunControl's).
+// system/sphSchemes at the top level; its models are `{type: NAME, ...}` of their registries.
+ParamList schemesParams();
+// system/sphSchemes' domain: the box and its periodic axes.
+ParamList domainParams();
 
 class Case {
 public:
@@ -26,6 +34,8 @@ public:
     const Dictionary& physics() const { return physics_; }
     // system/functions: the run-time functions (probes; functions/RunFunction.hpp), empty if absent.
     const Dictionary& functions() const { return functions_; }
+    // system/sphSchemes' dimension (1, 2 or 3): the one read sphInit, sphSolve and sphSample share.
+    int dimension() const;
     // system/initDict, read on demand (only sphInit needs it).
     Dictionary initDict() const;
     // A file of the case, e.g. file("0/particles.vtp"), confined to the case directory: a path

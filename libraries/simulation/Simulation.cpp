@@ -112,9 +112,10 @@ Simulation::Simulation(const Case& c) : case_(c) {
     }
 
     const Dictionary& schemes = c.schemes();
-    schemes.expect({"dimension", "formulation", "kernel", "smoothingLength", "neighbourSearch", "integrator", "domain"});
-    dim_ = static_cast<int>(schemes.get<long>("dimension"));
-    if (dim_ < 1 || dim_ > 3) throw schemes.error("dimension", fmt::format("must be 1, 2 or 3, not {}", dim_));
+    // The declaration refuses unknown keys (with did-you-mean and the valid ones); each model's
+    // sub-dictionary is read by its registry, the settings against their own declarations.
+    const Params scheme(schemes, schemesParams(), "system/sphSchemes", {});
+    dim_ = c.dimension();
     kernel_ = kernelRegistry().create(schemes.sub("kernel"));
     formulation_ = formulationRegistry().create(schemes.sub("formulation"));
     integrator_ = integratorRegistry().create(schemes.sub("integrator"));
@@ -133,7 +134,8 @@ Simulation::Simulation(const Case& c) : case_(c) {
         Params p(schemes.subOrEmpty("neighbourSearch"), NeighbourSettings::params(), "neighbourSearch", {});
         neighbourSettings_ = NeighbourSettings::fromParams(p);
     }
-    domain_ = Domain::fromDictionary(schemes.sub("domain"), dim_);
+    domain_ = Domain::fromDictionary(Params(schemes.sub("domain"), domainParams(), "system/sphSchemes domain", {}).dict(),
+                                     dim_);
     materials_ = Materials::fromDictionary(c.materials());
 
     const Dictionary& physics = c.physics();
@@ -370,6 +372,13 @@ void Simulation::computeRates() {
     checkParticles(particles_, pairs_, steps_, time_, "the rate evaluation", case_.dir() / "crash");
 }
 
+void Simulation::checkStartup() const {
+    if (std::string why = formulation_->materialsLimitation(materials_); !why.empty()) {
+        throw case_.schemes().sub("formulation").error("type", why);
+    }
+    for (const auto& e : effects_) e->checkMaterials(materials_);
+}
+
 void Simulation::initialise() {
     if (initialised_) return;
     computeRates();
@@ -537,6 +546,7 @@ std::string Simulation::finalReport() const {
 
 bool Simulation::run() {
     spdlog::info("{}", pipeline());
+    checkStartup();
     initialise();
     const bool byTime = control_.writeControl == "runTime" && control_.writeInterval > 0;
     const bool bySteps = control_.writeControl == "timeStep" && control_.writeInterval > 0;

@@ -48,6 +48,12 @@ public:
     explicit Simulation(const Case& c);
     ~Simulation();
 
+    // The start-up checks that need the assembled case and the run makes before its first
+    // evaluation (formulation x EOS, the materials effects name). The constructor has made the others (walls x formulation,
+    // individual time steps x models, the domain caveats such as periodic box x gravity); run()
+    // calls this, and sphSolve -validate calls it instead of running: one set of checks, one
+    // message. InputError naming system/sphSchemes' formulation.
+    void checkStartup() const;
     // Computes the initial rates; called once before stepping (run() does it).
     void initialise();
     // One step of the integrator with the stable time step clipped to `until`.
@@ -71,6 +77,7 @@ public:
     Formulation& formulation() { return *formulation_; }
     const Integrator& integrator() const { return *integrator_; }
     const Kernel& kernel() const { return *kernel_; }
+    const Materials& materials() const { return materials_; }
     const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
     std::string pipeline() const;      // the start-up description
     std::string finalReport() const;   // timings per stage and work done

@@ -74,6 +74,13 @@ add_test(NAME cli_help_hints_and_progress
           ${CMAKE_BINARY_DIR}/tutorial-runs/cli)
 set_tests_properties(cli_help_hints_and_progress PROPERTIES LABELS case PASS_REGULAR_EXPRESSION "cli ok")
 
+# Every case dictionary declared: -help controlDict (and the others) prints its keys; -validate
+# refuses what the run refuses (disph with tait, Adami walls with disph) with the run's message.
+add_test(NAME cli_dictionary_help_and_validate
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_dictionary_help.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/tutorial-runs/dictionaryHelp)
+set_tests_properties(cli_dictionary_help_and_validate PROPERTIES LABELS case PASS_REGULAR_EXPRESSION "dictionary help ok")
+
 # sphSolve's -threads and OMP_NUM_THREADS: outside 1..limit refused (100000 crashed libgomp, 0 and
 # -3 were accepted), more than the cores warned about, the header says "1 thread".
 add_test(NAME sphSolve_threads_option

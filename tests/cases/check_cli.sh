@@ -6,14 +6,7 @@
 #   check_cli.sh BIN_DIR SOURCE_DIR WORK_DIR
 set -uo pipefail
 bin=$1 src=$2 work=$3
-fail=0
-check() { # description, then a command that must succeed
-  local what=$1
-  shift
-  if "$@"; then echo "ok: $what"; else echo "FAILED: $what"; fail=1; fi
-}
-has() { grep -qF -- "$2" <<<"$1"; }
-lacks() { ! grep -qF -- "$2" <<<"$1"; }
+source "$(dirname "$0")/checks.sh"
 
 help=$("$bin/sphSolve" -help 2>&1)
 check "sphSolve -help exits 0" test $? = 0

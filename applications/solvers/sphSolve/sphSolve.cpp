@@ -1,13 +1,15 @@
 // sphSolve: runs one case directory (system/, constant/, 0/) and writes VTK/<case>.pvd.
-//   sphSolve [-case DIR] [-validate] [-list] [-help [FAMILY [NAME]]] [-threads N]
+//   sphSolve [-case DIR] [-validate] [-list] [-help [FAMILY [NAME] | DICTIONARY]] [-threads N]
 // Exit codes: ApplicationMain.hpp (4: stopped on request by a signal or the case's `stop` file).
 #include "../../common/ApplicationMain.hpp"
+#include "../../common/DictionaryHelp.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "core/Plugins.hpp"
 #include "core/Registry.hpp"
 #include "core/Threads.hpp"
 #include "exact/ExactRegistry.hpp"
+#include "init/ParticleGenerator.hpp"
 #include "init/Shape.hpp"
 #include "io/CaseLock.hpp"
 #include "simulation/Simulation.hpp"
@@ -32,15 +34,37 @@ void listModels() {
     }
 }
 
+// The case dictionaries a run reads (sphInit's initDict and sphSample's sampleDict included), as
+// declared by the code that reads them.
+std::vector<DeclaredDictionary> caseDictionaries() {
+    return {
+        {"controlDict", "system/controlDict", "run control: end time, output, checkpoints, threads, plugins",
+         RunControl::params()},
+        {"sphSchemes", "system/sphSchemes", "the numerical scheme: dimension, models, h solve, neighbours, domain",
+         schemesParams()},
+        {"materials", "constant/materials",
+         "one entry per material, NAME: {eos: {type: ...}}, numbered in file order; the keys of an entry",
+         Materials::entryParams()},
+        {"initDict", "system/initDict", "the initial particles sphInit builds", initDictParams()},
+        {"sampleDict", "system/sampleDict", "what sphSample compares with an exact solution", sampleDictParams()},
+    };
+}
+
 int helpModel(const std::vector<std::string>& what) {
     auto& index = RegistryIndex::instance();
+    const auto dictionaries = caseDictionaries();
     if (what.empty()) {
-        fmt::print("families: {}\n(use -help FAMILY NAME, e.g. -help eos idealGas)\n", joinNames(index.families()));
+        fmt::print("families: {}\ndictionaries: {}\n(use -help FAMILY NAME, e.g. -help eos idealGas, or -help "
+                   "DICTIONARY, e.g. -help controlDict)\n",
+                   joinNames(index.families()), joinNames(dictionaryNames(dictionaries)));
         return 0;
     }
+    if (what.size() == 1 && printDictionaryHelp(dictionaries, what[0])) return 0;
     if (!index.hasFamily(what[0])) {
-        fmt::print(stderr, "unknown family '{}'{}. Families: {}\n", what[0], didYouMean(what[0], index.families()),
-                   joinNames(index.families()));
+        std::vector<std::string> valid = index.families();
+        for (const auto& d : dictionaries) valid.push_back(d.name);
+        fmt::print(stderr, "unknown family or dictionary '{}'{}. Families: {}; dictionaries: {}\n", what[0],
+                   didYouMean(what[0], valid), joinNames(index.families()), joinNames(dictionaryNames(dictionaries)));
         return 2;
     }
     auto models = index.models(what[0]);
@@ -86,17 +110,16 @@ int main(int argc, char** argv) {
     app.add_option("case_dir", caseDir, "case directory (positional form of -case)")->option_text("DIR");
     app.add_flag("--validate", validate, "read and check the whole case, build every model, do not run");
     app.add_flag("-l,--list", list, "list every registered model by family (with the case's plugins, libs:)");
-    app.add_option("--help-model", help, "the families; a family's models; a model's parameters (with the case's plugins)")
+    app.add_option("--help-model", help,
+                   "the families; a family's models; a model's parameters (with the case's plugins); a case "
+                   "dictionary's keys (-help controlDict)")
         ->expected(0, 2)
         ->option_text("[FAMILY [NAME]]");
     app.add_option("-t,--threads", threads, fmt::format("OpenMP threads, 1 to {} (overrides controlDict)", maxThreads));
     app.add_option("--lib", libs, "load a plugin library before listing/help (like controlDict libs)")
         ->option_text("FILE.so");
     auto args = openFoamStyleArgs(argc, argv, {"case", "validate", "list", "threads", "lib"});
-    // `-help` alone is CLI11's help; `-help FAMILY [NAME]` asks for a family's models or a model's parameters.
-    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
-        if (args[i] == "--help" && args[i + 1][0] != '-') args[i] = "--help-model";
-    }
+    helpWithArgumentsTo(args, "--help-model");
     if (auto code = parseArguments(app, args)) return *code;
     return runReportingErrors([&] {
         for (const auto& lib : libs) loadPlugin(lib, caseDir, Dictionary::fromString("", "command line"), "lib");
@@ -119,6 +142,7 @@ int main(int argc, char** argv) {
         if (threadsGiven) omp_set_num_threads(threads); // over controlDict's threads
         if (validate) {
             fmt::print("{}", sim.pipeline());
+            sim.checkStartup(); // what the run checks before its first step, with the run's message
             fmt::print("Case {} is valid.\n", c.name());
             return 0;
         }

@@ -33,8 +33,7 @@ int main(int argc, char** argv) {
         Case c(caseDir);
         io::CaseLock lock(c.dir(), "sphInit");
         loadPlugins(c.controlDict(), c.dir());
-        int dim = static_cast<int>(c.schemes().get<long>("dimension"));
-        if (dim < 1 || dim > 3) throw c.schemes().error("dimension", "must be 1, 2 or 3");
+        const int dim = c.dimension(); // read as sphSolve reads it
         Materials materials = Materials::fromDictionary(c.materials());
         std::vector<RegionSummary> summary;
         Particles p = generateParticles(c.initDict(), dim, materials, &summary);

@@ -51,15 +51,6 @@ const double* fieldData(const Particles& p, const std::string& name, const fs::p
     return p.field(name).data[0].data();
 }
 
-// The declared parameters of `profile` in sampleDict.
-const ParamList& profileParams() {
-    static const ParamList specs = {
-        ParamSpec::word("type", "cartesian", "cartesian: positions as they are; radial: r from a centre",
-                        {"cartesian", "radial"}),
-        ParamSpec::reals("centre", {}, "centre of a radial profile (default: the exact solution's centre)")};
-    return specs;
-}
-
 // Radial and azimuthal components of a particle's velocity about the centre (0 at the centre).
 struct RadialParts {
     double r, vr, vphi;
@@ -101,10 +92,12 @@ int main(int argc, char** argv) {
     return runReportingErrors([&] {
         Case c(caseDir);
         io::CaseLock lock(c.dir(), "sphSample"); // it writes postProcessing/
-        Dictionary sample = Dictionary::fromFile(c.file("system/sampleDict"));
-        int dim = static_cast<int>(c.schemes().get<long>("dimension"));
-        auto exact = exactRegistry().create(sample.sub("exact"));
-        const Params profileDict(sample.subOrEmpty("profile"), profileParams(), "sampleDict 'profile'", {});
+        const ParamList declared = sampleDictParams();
+        const Params sample(Dictionary::fromFile(c.file("system/sampleDict")), declared, "system/sampleDict", {});
+        const int dim = c.dimension();
+        auto exact = exactRegistry().create(sample.dict().sub("exact"));
+        const Params profileDict(sample.dict().subOrEmpty("profile"), subParams(declared, "profile"),
+                                 "sampleDict 'profile'", {});
         const bool radial = profileDict.word("type") == "radial";
         std::array<double, 3> centre{0, 0, 0};
         if (radial) {
@@ -129,19 +122,17 @@ int main(int argc, char** argv) {
             }
         }
         const std::size_t regionSize = radial ? 1 : static_cast<std::size_t>(dim);
-        Dictionary errors = sample.sub("errors");
-        auto fields = errors.get<std::vector<std::string>>("fields", exact->fields());
-        auto lo = errors.get<std::vector<double>>("min", {});
-        auto hi = errors.get<std::vector<double>>("max", {});
-        std::string weight = errors.get<std::string>("weight", "particle");
-        if (weight != "particle" && weight != "volume") {
-            throw errors.error("weight", fmt::format("'{}' is not valid. Valid: particle, volume", weight));
-        }
+        const Params errorsDict(sample.dict().sub("errors"), subParams(declared, "errors"), "sampleDict 'errors'", {});
+        const Dictionary& errors = errorsDict.dict();
+        auto fields = errorsDict.given("fields") ? errorsDict.words("fields") : exact->fields();
+        auto lo = errorsDict.reals("min");
+        auto hi = errorsDict.reals("max");
+        const std::string weight = errorsDict.word("weight");
         if (lo.size() != hi.size() || (!lo.empty() && lo.size() != regionSize)) {
             throw errors.error("min", radial ? std::string("a radial profile takes min: [rmin], max: [rmax]")
                                              : fmt::format("min and max need {} entries each", dim));
         }
-        sample.requireAllRead();
+        sample.dict().requireAllRead();
 
         PvdSeries series(c.file("VTK"), c.name());
         if (series.entries().empty()) {

@@ -11,7 +11,32 @@
 
 namespace shizuku {
 
+ParamList studyDictParams() {
+    const ParamList value = {
+        ParamSpec::requiredWord("label", "the point's name in its directory runs/<label>_...: letters, digits, . _ + -"),
+        ParamSpec::dict("set", {}, "edits of the point's copy of the case: \"FILE:key.path\": value, e.g. "
+                                   "\"system/sphSchemes:kernel.type\": wendlandC2")
+            .require(),
+    };
+    const ParamList axis = {
+        ParamSpec::requiredWord("name", "the axis' name (a column of study.csv)"),
+        ParamSpec::dicts("values", value, "the axis' choices, at least one").require(),
+    };
+    return {
+        ParamSpec::requiredWord("case", "the base case, relative to the study directory (only read)"),
+        ParamSpec::dict("error", {ParamSpec::requiredWord("field", "whose L1 of sphSample's errors.csv is the error")},
+                        "the error measured at each point")
+            .require(),
+        ParamSpec::integer("threads", 1, "OpenMP threads per run").atLeast(1).atMost(maxThreads),
+        ParamSpec::integer("parallel", 1, "runs at a time").atLeast(1).atMost(maxThreads).absentMeans("cores / threads"),
+        ParamSpec::dicts("axes", axis, fmt::format("the sweep: the product of the axes, at most {} points", maxStudyPoints)),
+    };
+}
+
 StudyDict readStudyDict(const Dictionary& d, const std::filesystem::path& studyDir) {
+    // The declaration refuses unknown top-level keys (did-you-mean, the valid ones); the values
+    // are read below with their own messages.
+    const Params declared(d, studyDictParams(), "system/studyDict", {});
     StudyDict s;
     s.caseDir = d.get<std::string>("case");
     // With the study's directory: the base case must exist, and every `set:` file be inside it.

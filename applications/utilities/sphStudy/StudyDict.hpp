@@ -2,6 +2,7 @@
 // system/studyDict of a sphStudy directory, read and checked (the format is described at the top
 // of sphStudy.cpp). Separate from sphStudy.cpp so that the fuzzer (tests/fuzz) can link it.
 #include "core/Dictionary.hpp"
+#include "core/Params.hpp"
 
 #include <filesystem>
 #include <string>
@@ -34,6 +35,9 @@ inline constexpr std::size_t maxStudyPoints = 10000;
 // refused; InputError names file, line, key. Given the study's directory it also checks that
 // `studyDir/case` is a case directory and that every `set:` file lies inside it (without one,
 // as the fuzzer calls it, nothing on disk is looked at).
+// The declared keys of system/studyDict (`sphStudy -help studyDict`).
+ParamList studyDictParams();
+
 StudyDict readStudyDict(const Dictionary& d, const std::filesystem::path& studyDir = {});
 
 } // namespace shizuku

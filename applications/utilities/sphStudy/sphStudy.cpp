@@ -19,8 +19,10 @@
 // and every `set:` edit changes a file of the point's own copy; the base case named by `case:`
 // is only read (its system/ and constant/ copied, links copied as links).
 // Writes study.csv and study.md (one row per point) in the study directory.
+// `sphStudy -help studyDict` prints the dictionary's declared keys (studyDictParams(), StudyDict.cpp).
 #include "../../common/ApplicationMain.hpp"
 #include "../../common/CaseEdit.hpp"
+#include "../../common/DictionaryHelp.hpp"
 #include "PointProcess.hpp"
 #include "StudyDict.hpp"
 #include "StudyPaths.hpp"
@@ -136,13 +138,26 @@ Result runPoint(const fs::path& base, const fs::path& dir, const Point& pt, cons
 
 int main(int argc, char** argv) {
     CLI::App app{"sphStudy: accuracy against cost over a sweep of one case", "sphStudy"};
-    useOpenFoamStyleHelp(app);
+    useOpenFoamStyleHelp(app, {{"help-dict", "help"}});
     std::string studyDir = ".";
     bool restartAll = false;
+    std::string helpDict;
     app.add_option("-c,--case", studyDir, "study directory (holding system/studyDict)")->option_text("DIR");
     app.add_option("study_dir", studyDir, "study directory");
     app.add_flag("--rerun", restartAll, "run every point again instead of resuming");
-    if (auto code = parseArguments(app, openFoamStyleArgs(argc, argv, {"case", "rerun"}))) return *code;
+    app.add_option("--help-dict", helpDict, "the declared keys of a dictionary: studyDict")->option_text("DICTIONARY");
+    auto args = openFoamStyleArgs(argc, argv, {"case", "rerun"});
+    helpWithArgumentsTo(args, "--help-dict");
+    if (auto code = parseArguments(app, args)) return *code;
+    if (app.count("--help-dict")) {
+        const std::vector<DeclaredDictionary> dicts = {
+            {"studyDict", "system/studyDict", "a sweep of one case: error against wall time per point",
+             studyDictParams()}};
+        if (printDictionaryHelp(dicts, helpDict)) return exitCode::ok;
+        fmt::print(stderr, "unknown dictionary '{}'{}. Dictionaries: {}\n", helpDict,
+                   didYouMean(helpDict, dictionaryNames(dicts)), joinNames(dictionaryNames(dicts)));
+        return exitCode::badInput;
+    }
     return runReportingErrors([&] {
         fs::path dir = fs::absolute(studyDir);
         Dictionary d = Dictionary::fromFile(insideStudy(dir, "system/studyDict"));

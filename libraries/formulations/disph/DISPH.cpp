@@ -1,8 +1,8 @@
 #include "formulations/disph/DISPH.hpp"
 
+#include "core/Error.hpp"
 #include "core/FieldNames.hpp"
 #include "core/ResizeExact.hpp"
-#include "eos/IdealGas.hpp"
 #include "formulations/common/GradH.hpp"
 #include "formulations/common/KernelSum.hpp"
 #include "formulations/common/MassDensity.hpp"
@@ -48,18 +48,22 @@ void DISPH::declareFields(Particles& p) const {
     if (massDensityForViscosity_) p.addScalar(field::massDensity, false);
 }
 
+std::string DISPH::materialsLimitation(const Materials& materials) const {
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+        if (!materials.eos(m).constantGamma()) {
+            return fmt::format("formulation disph needs an ideal-gas EOS (P = (gamma-1) q holds only for one), but "
+                               "material '{}' uses {}: use ydisph for a general EOS",
+                               materials[m].name, materials.eos(m).describe());
+        }
+    }
+    return "";
+}
+
 const std::vector<double>& DISPH::gammas(const Materials& materials) {
     if (gammaOf_ == &materials && gamma_.size() == materials.size()) return gamma_;
+    if (std::string why = materialsLimitation(materials); !why.empty()) throw RunError(why);
     gamma_.assign(materials.size(), 0.0);
-    for (std::size_t m = 0; m < materials.size(); ++m) {
-        const auto* gas = dynamic_cast<const IdealGas*>(&materials.eos(m));
-        if (!gas) {
-            throw RunError(fmt::format("formulation disph needs an ideal-gas EOS (P = (gamma-1) q holds only for "
-                                       "one), but material '{}' uses {}: use ydisph for a general EOS",
-                                       materials[m].name, materials.eos(m).describe()));
-        }
-        gamma_[m] = gas->gamma();
-    }
+    for (std::size_t m = 0; m < materials.size(); ++m) gamma_[m] = *materials.eos(m).constantGamma();
     gammaOf_ = &materials;
     return gamma_;
 }

@@ -15,6 +15,7 @@ public:
     std::string name() const override { return "disph"; }
     std::string describe() const override;
     void declareFields(Particles& p) const override;
+    std::string materialsLimitation(const Materials& materials) const override;
     void initialise(StepContext& ctx) override;
     const double* smoothingWeights(Particles& p) override;
     void computeState(StepContext& ctx) override;
@@ -24,7 +25,7 @@ public:
     std::size_t scratchBytes() const override { return heldBytes(gamma_, invH_); }
 
 private:
-    // γ of each material; RunError naming the material if its EOS is not an ideal gas.
+    // γ of each material; RunError (materialsLimitation's message) if an EOS has no constant γ.
     const std::vector<double>& gammas(const Materials& materials);
 
     double pressureFloor_;

@@ -33,6 +33,9 @@ public:
     std::string describe() const override;
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override;
+    void checkMaterials(const Materials& materials) const override {
+        for (const auto& name : materialNames_) materials.index(name, where_, "materials");
+    }
     void prepare(StepContext& ctx) override;
     void addRates(StepContext& ctx) override;
 

@@ -28,6 +28,9 @@ public:
     std::string describe() const override;
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override;
+    void checkMaterials(const Materials& materials) const override {
+        if (!noSlipMaterial_.empty()) materials.index(noSlipMaterial_, where_, "noSlip");
+    }
     void prepare(StepContext& ctx) override;
     void addRates(StepContext& ctx) override;
     // Explicit diffusion: Δt ≤ 0.125 h² / ν (Morris et al. 1997, eq. 16).

@@ -32,13 +32,17 @@ void Walls::declareFields(Particles& p) const {
     }
 }
 
-void Walls::resolve(const StepContext& ctx) {
-    if (material_ >= 0) return;
-    const int wall = ctx.materials.index(settings_.material, where_, "material");
-    if (ctx.materials.names().size() < 2) {
+void Walls::checkMaterials(const Materials& materials) const {
+    materials.index(settings_.material, where_, "material");
+    if (materials.names().size() < 2) {
         throw where_.error("material", "the wall material is the only one: no fluid to hold");
     }
-    material_ = wall;
+}
+
+void Walls::resolve(const StepContext& ctx) {
+    if (material_ >= 0) return;
+    checkMaterials(ctx.materials);
+    material_ = ctx.materials.index(settings_.material, where_, "material");
     const Particles& p = ctx.particles;
     if (!settings_.adami) return; // nothing overwritten: no ghost field to refresh
     ghostFields_ = {field::density, field::pressure, field::soundSpeed};

@@ -37,6 +37,7 @@ public:
     std::string describe() const override;
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override { return ghostFields_; }
+    void checkMaterials(const Materials& materials) const override;
     void prepare(StepContext& ctx) override;
     void addRates(StepContext&) override {}
     void constrainRates(StepContext& ctx) override;

@@ -344,3 +344,39 @@ TEST(Params, NestedDictionary) {
     EXPECT_NE(help.find("steps"), std::string::npos);
     EXPECT_NE(help.find("      levels"), std::string::npos) << help; // nested, indented
 }
+
+// The forms a case dictionary declares (system/sphSchemes, initDict, studyDict): a model selection
+// pointing to its family's help, a list of dictionaries, a list of bools, a default computed at
+// run time. -help prints each with its type and default; a missing required one is named.
+TEST(Params, CaseDictionaryForms) {
+    ParamList specs = {
+        ParamSpec::model("kernel", "kernel", "the smoothing kernel"),
+        ParamSpec::flags("periodic", "[false, ...]", "periodic axes"),
+        ParamSpec::integer("parallel", 1, "runs at a time").atLeast(1).absentMeans("cores / threads"),
+        ParamSpec::dicts("regions", {ParamSpec::requiredWord("material", "a material")}, "the regions").require(),
+    };
+    EXPECT_TRUE(specs[0].required);
+    EXPECT_EQ(specs[0].kindName(), "kernel {type: ...}");
+    EXPECT_EQ(specs[1].kindName(), "list of bools");
+    EXPECT_EQ(specs[1].defaultText(), "[false, ...]");
+    EXPECT_EQ(specs[2].defaultText(), "cores / threads");
+    EXPECT_EQ(specs[3].kindName(), "list of dicts");
+    EXPECT_EQ(specs[3].defaultText(), "required");
+    EXPECT_EQ(paramNames(specs), (std::vector<std::string>{"kernel", "periodic", "parallel", "regions"}));
+    EXPECT_EQ(subParams(specs, "regions").at(0).name, "material");
+    EXPECT_THROW(subParams(specs, "periodic"), std::logic_error);
+    const std::string help = describeParams(specs);
+    EXPECT_CONTAINS(help, "(its parameters: -help kernel NAME)");
+    EXPECT_CONTAINS(help, "      material"); // a list's entries' keys, indented under it
+    Params p(dict("kernel: {type: cubicSpline}\nperiodic: [true, false]\nregions: []\n"), specs, "system/sphSchemes", {});
+    EXPECT_EQ(p.flags("periodic", {}), (std::vector<bool>{true, false}));
+    const std::string missing =
+        expectThrow<InputError>([&] { Params(dict("regions: []\n"), specs, "system/sphSchemes", {}); }).what();
+    EXPECT_CONTAINS(missing, "required parameter of system/sphSchemes is missing");
+    EXPECT_CONTAINS(missing, "kernel");
+    const std::string typo = expectThrow<InputError>([&] {
+                                 Params(dict("kernel: {}\nregions: []\nperiodc: [true]\n"), specs, "system/sphSchemes", {});
+                             }).what();
+    EXPECT_CONTAINS(typo, "did you mean 'periodic'");
+    EXPECT_CONTAINS(typo, "Valid parameters: kernel, periodic, parallel, regions");
+}
