@@ -156,5 +156,38 @@ TEST(CaseErrors, InitialParticlesWithAnUnknownMaterialSayWhichExist) {
     EXPECT_NE(m.find("constant/materials defines 1"), std::string::npos) << m;
 }
 
+// Regression: the materials an effect names were looked up at its first evaluation, so
+// sphSolve -validate (which builds the case and evaluates nothing) passed a misspelt one that the
+// run then refused. Simulation::checkStartup, which the run and -validate both call, refuses each.
+TEST(CaseErrors, MaterialsNamedByEffectsAreCheckedAtStartup) {
+    struct Edit {
+        std::string from, to, key;
+    };
+    const std::vector<Edit> edits = {
+        {"walls: {type: walls, material: wall,", "walls: {type: walls, material: wal,", "'walls.material'"},
+        {"materials: [water]}", "materials: [watr]}", "'diffusion.materials'"},
+        {"viscosity: {type: artificialViscosity",
+         "noSlip: {type: laminarViscosity, nu: 1.0e-6, noSlip: wal}\nviscosity: {type: artificialViscosity",
+         "'noSlip.noSlip'"},
+    };
+    for (const Edit& e : edits) {
+        CaseCopy c(tutorial("freeSurface/stillTank"), "tank");
+        c.initialise(); // with the tutorial's names: sphInit does not read constant/physics
+        c.replace("constant/physics", e.from, e.to);
+        Case cs(c.dir());
+        Simulation sim(cs); // assembled without looking the names up
+        std::string m;
+        try {
+            sim.checkStartup();
+        } catch (const InputError& error) {
+            m = error.what();
+        }
+        EXPECT_NE(m.find("constant/physics:"), std::string::npos) << e.key << ": " << m;
+        EXPECT_NE(m.find(e.key), std::string::npos) << m;
+        EXPECT_NE(m.find("unknown material"), std::string::npos) << m;
+        EXPECT_NE(m.find("Materials: water, wall"), std::string::npos) << m;
+    }
+}
+
 } // namespace
 } // namespace shizuku::testing

@@ -73,9 +73,8 @@ public:
     // sphInit: particles from system/initDict into 0/particles.vtp.
     void initialise() const {
         Case c(dir_);
-        int dim = static_cast<int>(c.schemes().get<long>("dimension"));
         Materials materials = Materials::fromDictionary(c.materials());
-        Particles p = generateParticles(c.initDict(), dim, materials);
+        Particles p = generateParticles(c.initDict(), c.dimension(), materials);
         fs::create_directories(dir_ / "0");
         writeVtp(dir_ / "0/particles.vtp", p, 0.0);
     }
