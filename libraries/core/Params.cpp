@@ -261,9 +261,15 @@ Params Params::sub(const std::string& name) const {
 
 std::string describeParams(const ParamList& specs) {
     if (specs.empty()) return "  (no parameters)\n";
+    // Columns at least 18 and 14 wide, wider where a name or type needs it ("formulation {type: ...}").
+    std::size_t nameWidth = 18, kindWidth = 14;
+    for (const auto& s : specs) {
+        nameWidth = std::max(nameWidth, s.name.size());
+        kindWidth = std::max(kindWidth, s.kindName().size());
+    }
     std::string out;
     for (const auto& s : specs) {
-        out += fmt::format("  {:<18} {:<14} default {}", s.name, s.kindName(), s.defaultText());
+        out += fmt::format("  {:<{}} {:<{}} default {}", s.name, nameWidth, s.kindName(), kindWidth, s.defaultText());
         if (!s.units.empty()) out += fmt::format("  [{}]", s.units);
         std::string r = s.rangeText();
         if (!r.empty()) out += "  (" + r + ")";
