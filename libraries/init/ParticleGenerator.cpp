@@ -16,17 +16,6 @@ namespace shizuku {
 
 namespace {
 
-// Rejects keys of `d` outside `known` before anything else is read, so that a misspelt required
-// key ('fileds') is reported as the typo it is, with a suggestion, not as a missing 'fields'.
-void rejectUnknownKeys(const Dictionary& d, const std::vector<std::string>& known, const char* what) {
-    d.expect(known);
-    for (const auto& key : d.keys()) {
-        if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-        throw d.error(key, fmt::format("unknown key{}. Valid keys of {}: {}", didYouMean(key, known), what,
-                                       joinNames(known)));
-    }
-}
-
 ParamList fieldsParams() {
     const std::string expression = "a number or an expression in x, y, z (muparser)";
     return {
@@ -66,10 +55,10 @@ FieldExpression expression(const Dictionary& d, const std::string& key) {
     return FieldExpression(d, key, n.Scalar());
 }
 
-RegionFields readFields(const Dictionary& region, int dim) {
-    Dictionary f = region.sub("fields");
-    rejectUnknownKeys(f, paramNames(fieldsParams()), "fields");
-    if (!f.has("Density")) throw f.error("Density", "required: the density of the region");
+// Unknown keys are refused (Params) before anything is read, so that a misspelt required key
+// ('Densty') is reported as the typo it is, with a suggestion, not as a missing 'Density'.
+RegionFields readFields(const Params& region, int dim) {
+    const Dictionary f = region.sub("fields").dict();
     bool hasP = f.has("Pressure"), hasU = f.has("InternalEnergy");
     if (hasP == hasU) {
         throw f.error(hasP ? "InternalEnergy" : "Pressure",
@@ -133,9 +122,9 @@ Lattice readLattice(const Dictionary& region, int dim) {
 } // namespace
 
 ParamList initDictParams() {
-    return {ParamSpec::dicts("regions", regionParams(), "the regions, filled in order (an earlier one takes a "
-                                                       "lattice point first)")
-                .require()};
+    // Not `required`: an absent or empty list gets its own message ("no regions").
+    return {ParamSpec::dicts("regions", regionParams(), "the regions, at least one, filled in order (an earlier "
+                                                       "one takes a lattice point first)")};
 }
 
 Particles generateParticles(const Dictionary& initDict, int dim, const Materials& materials,
@@ -144,7 +133,7 @@ Particles generateParticles(const Dictionary& initDict, int dim, const Materials
     for (const char* name : {field::velocity}) p.addVector(name, true);
     for (const char* name : {field::mass, field::density, field::pressure, field::internalEnergy})
         p.addScalar(name, true);
-    rejectUnknownKeys(initDict, paramNames(initDictParams()), "initDict");
+    const Params declared(initDict, initDictParams(), "system/initDict", {});
     auto regions = initDict.list("regions");
     if (regions.empty()) throw initDict.error("regions", "no regions: nothing to fill with particles");
 
@@ -155,12 +144,12 @@ Particles generateParticles(const Dictionary& initDict, int dim, const Materials
     std::vector<int> mat;
     for (std::size_t r = 0; r < regions.size(); ++r) {
         const Dictionary& reg = regions[r];
-        rejectUnknownKeys(reg, paramNames(regionParams()), "a region");
-        std::string name = reg.get<std::string>("name", fmt::format("region{}", r));
+        const Params region(reg, regionParams(), fmt::format("region {}", r), {});
+        const std::string name = region.given("name") ? region.word("name") : fmt::format("region{}", r);
         auto shape = shapeRegistry().create(reg.sub("shape"), dim);
-        int material = materials.index(reg.get<std::string>("material"), reg, "material");
+        int material = materials.index(region.word("material"), reg, "material");
         const EquationOfState& eos = materials.eos(material);
-        RegionFields fields = readFields(reg, dim);
+        RegionFields fields = readFields(region, dim);
 
         std::array<double, 3> lo, hi, centre{0, 0, 0};
         shape->bounds(lo, hi);
@@ -169,11 +158,9 @@ Particles generateParticles(const Dictionary& initDict, int dim, const Materials
         if (bySpacing == byMass) throw reg.error("spacing", "give exactly one of spacing and particleMass");
         double spacing = 0;
         if (bySpacing) {
-            spacing = reg.get<double>("spacing");
-            if (!(spacing > 0)) throw reg.error("spacing", "must be > 0");
+            spacing = region.real("spacing");
         } else {
-            double m = reg.get<double>("particleMass");
-            if (!(m > 0)) throw reg.error("particleMass", "must be > 0");
+            const double m = region.real("particleMass");
             double rho0 = fields.density(centre);
             if (!(rho0 > 0)) {
                 throw fields.where.error("Density", fmt::format("Density {:g} at the region's centre is not positive "

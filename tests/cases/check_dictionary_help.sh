@@ -35,7 +35,7 @@ check "a material's eos: a required eos model" row "$out" eos "eos \{type: ...\}
 
 out=$("$bin/sphSolve" -help initDict 2>&1)
 check "-help initDict exits 0" test $? = 0
-check "regions: a required list of dictionaries" row "$out" regions "list of dicts" required
+check "regions: a list of dictionaries" row "$out" regions "list of dicts" "\[\]"
 check "a region's lattice: cubic or hexagonal" row "$out" lattice word "cubic +\(one of cubic, hexagonal\)"
 check "a region's shape is a region model" row "$out" shape "region \{type: ...\}" required
 check "a region's fields: Density required" row "$out" Density word required
