@@ -34,18 +34,19 @@ ParamList studyDictParams() {
 }
 
 StudyDict readStudyDict(const Dictionary& d, const std::filesystem::path& studyDir) {
-    // The declaration refuses unknown top-level keys (did-you-mean, the valid ones); the values
-    // are read below with their own messages.
-    const Params declared(d, studyDictParams(), "system/studyDict", {});
+    // The declaration refuses unknown keys (did-you-mean, the valid ones) and names missing ones;
+    // threads, parallel, labels and `set:` targets are checked below with their own messages.
+    const ParamList specs = studyDictParams();
+    const Params declared(d, specs, "system/studyDict", {});
     StudyDict s;
-    s.caseDir = d.get<std::string>("case");
+    s.caseDir = declared.word("case");
     // With the study's directory: the base case must exist, and every `set:` file be inside it.
     const std::filesystem::path base = (studyDir / s.caseDir).lexically_normal();
     const bool checkPaths = !studyDir.empty();
     if (checkPaths && !std::filesystem::exists(base / "system/controlDict")) {
         throw d.error("case", fmt::format("'{}' is not a case directory", base.string()));
     }
-    s.field = d.sub("error").get<std::string>("field");
+    s.field = declared.sub("error").word("field");
     const long threads = d.get<long>("threads", 1);
     if (std::string why = threadCountProblem(threads); !why.empty()) throw d.error("threads", why);
     s.threads = static_cast<int>(threads);
@@ -55,9 +56,12 @@ StudyDict readStudyDict(const Dictionary& d, const std::filesystem::path& studyD
     }
     s.parallel = static_cast<int>(parallel);
     std::size_t points = 1;
+    const ParamList& axisSpecs = subParams(specs, "axes");
     for (const auto& a : d.list("axes")) {
-        Axis axis{a.get<std::string>("name"), {}};
+        const Params axisDict(a, axisSpecs, "an axis of system/studyDict", {});
+        Axis axis{axisDict.word("name"), {}};
         for (const auto& v : a.list("values")) {
+            const Params valueDict(v, subParams(axisSpecs, "values"), "a value of an axis", {});
             AxisValue value{study::safeLabel(v), {}};
             Dictionary set = v.sub("set");
             for (const auto& key : set.keys()) {
