@@ -9,4 +9,8 @@ namespace shizuku {
 using ExactRegistry = Registry<ExactSolution>;
 ExactRegistry& exactRegistry();
 
+// The declared keys of system/sampleDict (`sphSolve -help sampleDict`), read by sphSample: the
+// exact solution, the profile (cartesian or radial about a centre) and the error window.
+ParamList sampleDictParams();
+
 } // namespace shizuku

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -15,15 +16,29 @@ namespace shizuku {
 
 namespace {
 
-// Rejects keys of `d` outside `known` before anything else is read, so that a misspelt required
-// key ('fileds') is reported as the typo it is, with a suggestion, not as a missing 'fields'.
-void rejectUnknownKeys(const Dictionary& d, const std::vector<std::string>& known, const char* what) {
-    d.expect(known);
-    for (const auto& key : d.keys()) {
-        if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-        throw d.error(key, fmt::format("unknown key{}. Valid keys of {}: {}", didYouMean(key, known), what,
-                                       joinNames(known)));
-    }
+ParamList fieldsParams() {
+    const std::string expression = "a number or an expression in x, y, z (muparser)";
+    return {
+        ParamSpec::requiredWord("Density", "the density: " + expression),
+        ParamSpec::word("Pressure", "", "the pressure (u follows from the EOS): " + expression +
+                                            "; exactly one of Pressure and InternalEnergy"),
+        ParamSpec::word("InternalEnergy", "", "the specific internal energy: " + expression),
+        ParamSpec::words("Velocity", {}, "the velocity, one component per dimension, each " + expression),
+    };
+}
+
+ParamList regionParams() {
+    const double unset = std::numeric_limits<double>::quiet_NaN();
+    return {
+        ParamSpec::word("name", "region<N>", "the region's name in the summary"),
+        ParamSpec::model("shape", "region", "the region's shape"),
+        ParamSpec::real("spacing", unset, "lattice spacing; exactly one of spacing and particleMass").above(0),
+        ParamSpec::real("particleMass", unset, "mass of each particle (the spacing follows from Density at the "
+                                               "region's centre)").above(0),
+        ParamSpec::word("lattice", "cubic", "the arrangement of the points", {"cubic", "hexagonal"}),
+        ParamSpec::requiredWord("material", "a material of constant/materials"),
+        ParamSpec::dict("fields", fieldsParams(), "the initial fields").require(),
+    };
 }
 
 struct RegionFields {
@@ -40,10 +55,10 @@ FieldExpression expression(const Dictionary& d, const std::string& key) {
     return FieldExpression(d, key, n.Scalar());
 }
 
-RegionFields readFields(const Dictionary& region, int dim) {
-    Dictionary f = region.sub("fields");
-    rejectUnknownKeys(f, {"Density", "Pressure", "InternalEnergy", "Velocity"}, "fields");
-    if (!f.has("Density")) throw f.error("Density", "required: the density of the region");
+// Unknown keys are refused (Params) before anything is read, so that a misspelt required key
+// ('Densty') is reported as the typo it is, with a suggestion, not as a missing 'Density'.
+RegionFields readFields(const Params& region, int dim) {
+    const Dictionary f = region.sub("fields").dict();
     bool hasP = f.has("Pressure"), hasU = f.has("InternalEnergy");
     if (hasP == hasU) {
         throw f.error(hasP ? "InternalEnergy" : "Pressure",
@@ -106,13 +121,19 @@ Lattice readLattice(const Dictionary& region, int dim) {
 
 } // namespace
 
+ParamList initDictParams() {
+    // Not `required`: an absent or empty list gets its own message ("no regions").
+    return {ParamSpec::dicts("regions", regionParams(), "the regions, at least one, filled in order (an earlier "
+                                                       "one takes a lattice point first)")};
+}
+
 Particles generateParticles(const Dictionary& initDict, int dim, const Materials& materials,
                             std::vector<RegionSummary>* summary) {
     Particles p(dim);
     for (const char* name : {field::velocity}) p.addVector(name, true);
     for (const char* name : {field::mass, field::density, field::pressure, field::internalEnergy})
         p.addScalar(name, true);
-    rejectUnknownKeys(initDict, {"regions"}, "initDict");
+    const Params declared(initDict, initDictParams(), "system/initDict", {});
     auto regions = initDict.list("regions");
     if (regions.empty()) throw initDict.error("regions", "no regions: nothing to fill with particles");
 
@@ -123,13 +144,12 @@ Particles generateParticles(const Dictionary& initDict, int dim, const Materials
     std::vector<int> mat;
     for (std::size_t r = 0; r < regions.size(); ++r) {
         const Dictionary& reg = regions[r];
-        rejectUnknownKeys(reg, {"name", "shape", "spacing", "particleMass", "lattice", "material", "fields"},
-                          "a region");
-        std::string name = reg.get<std::string>("name", fmt::format("region{}", r));
+        const Params region(reg, regionParams(), fmt::format("region {}", r), {});
+        const std::string name = region.given("name") ? region.word("name") : fmt::format("region{}", r);
         auto shape = shapeRegistry().create(reg.sub("shape"), dim);
-        int material = materials.index(reg.get<std::string>("material"), reg, "material");
+        int material = materials.index(region.word("material"), reg, "material");
         const EquationOfState& eos = materials.eos(material);
-        RegionFields fields = readFields(reg, dim);
+        RegionFields fields = readFields(region, dim);
 
         std::array<double, 3> lo, hi, centre{0, 0, 0};
         shape->bounds(lo, hi);
@@ -138,11 +158,9 @@ Particles generateParticles(const Dictionary& initDict, int dim, const Materials
         if (bySpacing == byMass) throw reg.error("spacing", "give exactly one of spacing and particleMass");
         double spacing = 0;
         if (bySpacing) {
-            spacing = reg.get<double>("spacing");
-            if (!(spacing > 0)) throw reg.error("spacing", "must be > 0");
+            spacing = region.real("spacing");
         } else {
-            double m = reg.get<double>("particleMass");
-            if (!(m > 0)) throw reg.error("particleMass", "must be > 0");
+            const double m = region.real("particleMass");
             double rho0 = fields.density(centre);
             if (!(rho0 > 0)) {
                 throw fields.where.error("Density", fmt::format("Density {:g} at the region's centre is not positive "
