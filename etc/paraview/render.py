@@ -152,7 +152,7 @@ def main():
         simple.ColorBy(wall_display, None)
         wall_display.AmbientColor = wall_display.DiffuseColor = [0.55, 0.55, 0.55]
         if view_name == "3d":  # walls around the fluid would hide it: see through them
-            wall_display.Opacity = 0.15
+            wall_display.Opacity = 0.05
 
     display = simple.Show(fluid, view)
     display.SetRepresentationType("Point Gaussian")
