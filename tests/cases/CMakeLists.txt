@@ -54,9 +54,7 @@ tutorial_quick(sodStudy shockTube/sod sodStudy.md "line:sodStudy.md:| 900 | 0.00
 set_tests_properties(tutorial_quick_sodStudy PROPERTIES ENVIRONMENT ALLRUN=Allstudy)
 tutorial_quick(stillTank freeSurface/stillTank quick/VTK/quick.pvd py:quick/stillTank.png)
 tutorial_quick(damBreak freeSurface/damBreak runs/a20/VTK/a20.pvd py:damBreak.png)
-tutorial_quick(damBreak3D freeSurface/damBreak3D quick/VTK/quick.pvd quick/postProcessing/obstaclePressure/0/Pressure.csv
-  quick/postProcessing/waterDepth/0/depth.csv py:quick/damBreak3D_probes.png png:quick/damBreak3D.png
-  "py:line:quick/damBreak3D.md:| front at x = 0.3 (gauge 1 wet, > 1 mm) | 0.1")
+# damBreak3D's quick run from a copy, with its physics, table and picture: tests/freeSurface.
 tutorial_quick(hydrostaticColumn freeSurface/hydrostaticColumn runs/standardSPH/VTK/standardSPH.pvd
   runs/standardSPH-hydrostatic/VTK/standardSPH-hydrostatic.pvd py:column_profiles.png
   "py:line:hydrostaticColumn.md:| standardSPH-hydrostatic | ")

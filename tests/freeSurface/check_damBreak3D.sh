@@ -32,4 +32,14 @@ awk -F, 'NR == 2 { first = $2 }
                if (!(column < 0.09)) { print "FAIL: the column did not drain"; exit 1 }
                if (!(front > 0.01)) { print "FAIL: no water in front of the obstacle at the end"; exit 1 } }
          { last = $1; column = $2; front = $4 }' "$D" || exit 1
+# The README's table (damBreak3DTable.py) and the ParaView picture, where their tools are present.
+if /usr/bin/python3 -c "import numpy, matplotlib" 2> /dev/null; then
+  grep -q "^| front at x = 0.3 (gauge 1 wet, > 1 mm) | 0\.1" "$dir/quick/damBreak3D.md" || fail "no results table in quick/damBreak3D.md"
+fi
+for pv in pvbatch pvpython; do
+  if command -v $pv > /dev/null && $pv -c "import paraview.simple" > /dev/null 2>&1; then
+    /usr/bin/python3 "$src/tests/paraview/check_png.py" "$dir/quick/damBreak3D.png" 20 0.02 || fail "the ParaView picture"
+    break
+  fi
+done
 echo "damBreak3D ok"
