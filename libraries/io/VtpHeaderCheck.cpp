@@ -28,8 +28,10 @@ namespace {
 const std::vector<std::string> knownElements = {"VTKFile", "PolyData", "Piece", "FieldData", "PointData",
                                                 "CellData", "Points", "Verts", "Lines", "Strips", "Polys",
                                                 "DataArray", "InformationKey", "Value", "AppendedData"};
-const std::vector<std::string> numericTypes = {"Int8", "UInt8", "Int16", "UInt16", "Int32",
-                                               "UInt32", "Int64", "UInt64", "Float32", "Float64"};
+// The numeric types a particle file may hold, with their bytes per value.
+const std::map<std::string, int> numericTypes = {{"Int8", 1},  {"UInt8", 1},  {"Int16", 2},   {"UInt16", 2},
+                                                 {"Int32", 4}, {"UInt32", 4}, {"Int64", 8},   {"UInt64", 8},
+                                                 {"Float32", 4}, {"Float64", 8}};
 const std::vector<std::string> formats = {"ascii", "binary", "appended"};
 const std::vector<std::string> stringFieldData = {"MaterialNames", "FieldUnits"};
 const std::vector<std::string> compressors = {"vtkZLibDataCompressor", "vtkLZ4DataCompressor",
@@ -51,12 +53,6 @@ std::uint64_t compressionRatio(const std::string& compressor) {
     return 1100;
 }
 
-int typeSize(const std::string& type) {
-    if (type.find("8") != std::string::npos) return 1;
-    if (type.find("16") != std::string::npos) return 2;
-    if (type.find("32") != std::string::npos) return 4;
-    return 8;
-}
 
 bool oneOf(const std::string& v, const std::vector<std::string>& list) {
     return std::find(list.begin(), list.end(), v) != list.end();
@@ -131,7 +127,7 @@ void checkValueCount(State& s, const std::map<std::string, std::string>& a, cons
         from = "the piece's NumberOf" + where;
     }
     const std::uint64_t ceiling = compressionRatio(s.layout.compressor) * s.fileSize + slack;
-    const std::uint64_t perTuple = static_cast<std::uint64_t>(nc) * static_cast<std::uint64_t>(typeSize(type));
+    const std::uint64_t perTuple = static_cast<std::uint64_t>(nc) * static_cast<std::uint64_t>(numericTypes.at(type));
     if (tuples > ceiling / perTuple) {
         return s.refuse(fmt::format("{} would hold {} values ({}), more than a file of {} bytes can hold", what,
                                     tuples, from, s.fileSize));
@@ -142,7 +138,7 @@ void checkDataArray(State& s, const std::map<std::string, std::string>& a) {
     const std::string what = describeArray(s, a);
     auto type = a.find("type");
     if (type == a.end()) return s.refuse(fmt::format("{} has no type; accepted types: {}", what, acceptedArrayTypes));
-    if (!oneOf(type->second, numericTypes)) {
+    if (!numericTypes.count(type->second)) {
         return s.refuse(fmt::format("{} has type '{}'; a particle file holds numeric arrays only, of type {}", what,
                                     abbreviated(type->second), acceptedArrayTypes));
     }

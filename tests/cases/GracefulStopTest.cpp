@@ -45,9 +45,9 @@ void sod(CaseCopy& c, long maxSteps, bool restart) {
                         maxSteps, restart ? "startFrom: latestTime\n" : ""));
 }
 
-void setUpSod(CaseCopy& c) {
+void setUpSod(CaseCopy& c, long maxSteps = 0) {
     c.replace("system/initDict", "5.5555555555555556e-4", fmt::format("{:.17g}", 1.0 / 900));
-    sod(c, 0, false);
+    sod(c, maxSteps, false);
     c.initialise();
 }
 
@@ -170,9 +170,7 @@ TEST(GracefulStop, RunReturnsFalseAfterTheStepInWhichTheStopFileAppeared) {
 TEST(GracefulStop, StopFileInTheLastStepIsNoEarlyStop) {
     ThreadGuard threads;
     CaseCopy c(tutorial("shockTube/sod"), "sod");
-    c.replace("system/initDict", "5.5555555555555556e-4", fmt::format("{:.17g}", 1.0 / 900));
-    sod(c, 1, false); // the first step is the last
-    c.initialise();
+    setUpSod(c, 1); // the first step is the last
     std::ofstream(c.dir() / stopFileName) << "";
     Case cs(c.dir());
     Simulation sim(cs);

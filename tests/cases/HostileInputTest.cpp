@@ -45,6 +45,20 @@ std::string particlesError(const std::function<void(Particles&)>& edit, double t
     return inputErrorOf(c, false);
 }
 
+// The Sod case's initial particles as sphInit writes them, with the file's text changed by `edit`;
+// the InputError's message when the case starts ("" if none was thrown).
+std::string damagedVtpError(const std::function<void(std::string&)>& edit) {
+    CaseCopy c(tutorial("shockTube/sod"), "sod");
+    c.initialise();
+    std::string text = c.read("0/particles.vtp");
+    edit(text);
+    c.write("0/particles.vtp", text);
+    return inputErrorOf(c, false);
+}
+
+// The first byte of the appended data, after its '_' (TimeValue's header is at offset 0).
+std::size_t appendedStart(const std::string& text) { return text.find('_', text.find("<AppendedData")) + 1; }
+
 std::string dictionaryError(const std::string& text) {
     try {
         Dictionary::fromString(text, "system/controlDict");
@@ -95,14 +109,11 @@ TEST(HostileInput, RunHeaderSaysOneThreadNotOneThreads) {
 
 // An extra `<DataArray type="String">` among the point data crashed VTK 9.1's reader.
 TEST(HostileInput, StringDataArrayInInitialParticlesCrashedVtk) {
-    CaseCopy c(tutorial("shockTube/sod"), "sod");
-    c.initialise();
-    std::string text = c.read("0/particles.vtp");
-    const std::size_t at = text.find("<PointData");
-    ASSERT_NE(at, std::string::npos);
-    text.insert(text.find('>', at) + 1, "\n<DataArray type=\"String\" Name=\"Label\" format=\"ascii\">a b</DataArray>");
-    c.write("0/particles.vtp", text);
-    std::string m = inputErrorOf(c, false);
+    std::string m = damagedVtpError([](std::string& text) {
+        const std::size_t at = text.find("<PointData");
+        ASSERT_NE(at, std::string::npos);
+        text.insert(text.find('>', at) + 1, "\n<DataArray type=\"String\" Name=\"Label\" format=\"ascii\">a b</DataArray>");
+    });
     EXPECT_TRUE(contains(m, "0/particles.vtp:")) << m;
     EXPECT_TRUE(contains(m, "array 'Label' in <PointData> has type 'String'")) << m;
     EXPECT_TRUE(contains(m, "Float64")) << m;
@@ -139,15 +150,12 @@ TEST(HostileInput, StringArrayElementAndOddComponentsAreRefusedBeforeVtk) {
 // Found by vtpFuzzer: a compression header whose block size is 0xc000000000000080 made VTK's
 // reader allocate that much before decompressing (a bad_alloc, or an abort under ASan).
 TEST(HostileInput, HugeCompressionBlockSizeIsRefusedBeforeVtkAllocatesIt) {
-    CaseCopy c(tutorial("shockTube/sod"), "sod");
-    c.initialise();
-    std::string text = c.read("0/particles.vtp");
-    const std::size_t data = text.find('_', text.find("<AppendedData")) + 1; // TimeValue: offset 0
-    for (int word = 1; word <= 2; ++word) {                                   // block size, last block size
-        for (int b = 0; b < 8; ++b) text[data + 8 * word + b] = static_cast<char>(b == 0 ? 0x80 : b == 7 ? 0xc0 : 0);
-    }
-    c.write("0/particles.vtp", text);
-    std::string m = inputErrorOf(c, false);
+    std::string m = damagedVtpError([](std::string& text) {
+        const std::size_t data = appendedStart(text);
+        for (int word = 1; word <= 2; ++word) { // block size, last block size
+            for (int b = 0; b < 8; ++b) text[data + 8 * word + b] = static_cast<char>(b == 0 ? 0x80 : b == 7 ? 0xc0 : 0);
+        }
+    });
     EXPECT_TRUE(contains(m, "0/particles.vtp:4: corrupt .vtp file: array 'TimeValue': compression block size "
                             "13835058055282163840 is over 268435456 bytes"))
         << m;
@@ -158,15 +166,11 @@ TEST(HostileInput, HugeCompressionBlockSizeIsRefusedBeforeVtkAllocatesIt) {
 // block, and a 12 TB request followed from its compression header. The check and VTK now see the
 // same arrays: an offset belongs to format="appended" only.
 TEST(HostileInput, DamagedFormatAttributeHidAnAppendedArrayFromTheSizeCheck) {
-    CaseCopy c(tutorial("shockTube/sod"), "sod");
-    c.initialise();
-    std::string text = c.read("0/particles.vtp");
-    const std::size_t polys = text.find("<Polys>");
-    ASSERT_NE(polys, std::string::npos);
-    const std::size_t format = text.find("format=\"appended\"", text.find("Name=\"offsets\"", polys));
-    text.replace(format, 6, "f1rmat");
-    c.write("0/particles.vtp", text);
-    std::string m = inputErrorOf(c, false);
+    std::string m = damagedVtpError([](std::string& text) {
+        const std::size_t polys = text.find("<Polys>");
+        ASSERT_NE(polys, std::string::npos);
+        text.replace(text.find("format=\"appended\"", text.find("Name=\"offsets\"", polys)), 6, "f1rmat");
+    });
     EXPECT_TRUE(contains(m, "refused .vtp file: array 'offsets' in <Polys> has an offset but format ''; an offset "
                             "belongs to format 'appended' only"))
         << m;
@@ -176,13 +180,10 @@ TEST(HostileInput, DamagedFormatAttributeHidAnAppendedArrayFromTheSizeCheck) {
 // reader compute the data's size as 0 - block size + last size, wrap round and read a block that
 // does not exist (a null read in vtkXMLDataParser::ReadBlock).
 TEST(HostileInput, CompressionHeaderWithNoBlocksButALastBlockReadANullBlock) {
-    CaseCopy c(tutorial("shockTube/sod"), "sod");
-    c.initialise();
-    std::string text = c.read("0/particles.vtp");
-    const std::size_t data = text.find('_', text.find("<AppendedData")) + 1; // TimeValue: offset 0
-    for (int b = 0; b < 8; ++b) text[data + b] = 0;                           // number of blocks: 0
-    c.write("0/particles.vtp", text);
-    std::string m = inputErrorOf(c, false);
+    std::string m = damagedVtpError([](std::string& text) {
+        const std::size_t data = appendedStart(text);
+        for (int b = 0; b < 8; ++b) text[data + b] = 0; // number of blocks: 0
+    });
     EXPECT_TRUE(contains(m, "0/particles.vtp:4: corrupt .vtp file: array 'TimeValue': no blocks, but a last block of 8 bytes"))
         << m;
 }
@@ -192,13 +193,7 @@ TEST(HostileInput, CompressionHeaderWithNoBlocksButALastBlockReadANullBlock) {
 // counted from elsewhere than the size check's (which looked for the '_'), and it read a
 // compression header of 1.6e9 blocks (a 6.5 GB allocation). The '_' must come first now.
 TEST(HostileInput, TextBeforeTheAppendedUnderscoreMovedVtksOffsets) {
-    CaseCopy c(tutorial("shockTube/sod"), "sod");
-    c.initialise();
-    std::string text = c.read("0/particles.vtp");
-    const std::size_t underscore = text.find('_', text.find("<AppendedData"));
-    text.insert(underscore, "NumberOfPoints=\" ");
-    c.write("0/particles.vtp", text);
-    std::string m = inputErrorOf(c, false);
+    std::string m = damagedVtpError([](std::string& text) { text.insert(appendedStart(text) - 1, "NumberOfPoints=\" "); });
     EXPECT_TRUE(contains(m, "0/particles.vtp: corrupt .vtp file: the appended data do not begin with '_'")) << m;
 }
 
@@ -250,7 +245,9 @@ TEST(HostileInput, WatchdogReportNamedAFreedFieldName) {
             const std::string m = e.what();
             EXPECT_TRUE(contains(m, "run became unstable at step ")) << m;
             EXPECT_TRUE(contains(m, ", t = ")) << m;
-            if (d.reported) EXPECT_TRUE(contains(m, fmt::format("a non-finite value (NaN or Inf) in {}", d.reported))) << m;
+            if (d.reported) {
+                EXPECT_TRUE(contains(m, fmt::format("a non-finite value (NaN or Inf) in {}", d.reported))) << m;
+            }
             EXPECT_TRUE(contains(m, fmt::format("particle id {} ", id))) << m;
             EXPECT_TRUE(contains(m, "\n    Mass = ")) << m; // the particle's fields are listed
         }

@@ -40,8 +40,11 @@ def contributions(directory):
     case = Case(directory)
     s = case.csv(lastSample(case))
     x, w = s["x"], s["weight"]
-    return [np.sum(w[(x >= a) & (x < b)] * np.abs(s[f] - s[f + "Exact"])[(x >= a) & (x < b)]) / np.sum(w)
-            for f, a, b, _ in REGIONS]
+    def contribution(f, a, b):
+        inside = (x >= a) & (x < b)
+        return np.sum(w[inside] * np.abs(s[f] - s[f + "Exact"])[inside]) / np.sum(w)
+
+    return [contribution(f, a, b) for f, a, b, _ in REGIONS]
 
 
 def main():
