@@ -21,7 +21,7 @@ void declareCommonFields(Particles& p) {
     p.addScalar(field::soundSpeed, false);
     p.addScalar(field::signalVelocity, false);
     p.addScalar(field::kernelSum, false);
-    p.addScalar("KernelSumDh", false);
+    p.addScalar(field::kernelSumDh, false);
 }
 
 } // namespace shizuku

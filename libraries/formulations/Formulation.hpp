@@ -9,7 +9,7 @@
 //   computeRates()      -> acceleration, du/dt, rates of its own evolved fields, signal velocity
 // The integrator advances position, velocity, u and every evolvedFields() pair.
 #include "core/Registry.hpp"
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 #include <string>
 #include <vector>

@@ -28,7 +28,7 @@
 //      its closing kick completes a leapfrog step of the new length); woken particles pass the
 //      wake on to their own neighbours in the same way.
 #include "core/Params.hpp"
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 #include "integrators/Integrator.hpp"
 
 #include <cstdint>

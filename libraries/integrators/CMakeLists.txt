@@ -1,2 +1,2 @@
 shizuku_library(Integrators
-  DEPENDS Shizuku::formulations)
+  DEPENDS Shizuku::sph)

@@ -4,7 +4,7 @@
 // Its scratch state lives in particle fields, so it moves with the particles when they are
 // re-sorted and goes into checkpoints.
 #include "core/Registry.hpp"
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // v_{n+1/2}, u_{n+1/2} and those of every evolved field.
 #include "core/FieldNames.hpp"
 #include "core/Particles.hpp"
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 #include <string>
 #include <vector>

@@ -3,7 +3,7 @@
 // walls, conduction, heating... An effect that the case does not list is never constructed,
 // so it allocates no field and costs no time.
 #include "core/Registry.hpp"
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 #include "neighbours/Domain.hpp"
 
 #include <limits>

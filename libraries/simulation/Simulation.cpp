@@ -298,7 +298,7 @@ void Simulation::solveSmoothingLengths(bool partial) {
         if (partial) collectActive(); // after prepare(), which may have re-sorted the particles
         const double* w = formulation_->smoothingWeights(particles_);
         r = solveSmoothingLength(particles_, search_, *kernel_, w, hSettings_, h(), particles_.scalar(field::kernelSum),
-                                 particles_.scalar("KernelSumDh"), partial ? &solved_ : nullptr);
+                                 particles_.scalar(field::kernelSumDh), partial ? &solved_ : nullptr);
         maxHIterations_ = std::max(maxHIterations_, r.maxIterations);
         if (r.unconverged > 0) {
             spdlog::warn("smoothing length: {} particles did not converge in {} iterations (e.g. id {})",
@@ -310,7 +310,7 @@ void Simulation::solveSmoothingLengths(bool partial) {
         if (fresh) grow *= 1.5;
         fresh = true;
     }
-    particles_.updateGhosts({field::smoothingLength, field::kernelSum, "KernelSumDh"});
+    particles_.updateGhosts({field::smoothingLength, field::kernelSum, field::kernelSumDh});
     pairCount_ += r.neighbours;
     hSolved_ += partial ? solved_.size() : n;
 }

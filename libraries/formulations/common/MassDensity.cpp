@@ -1,7 +1,7 @@
 #include "formulations/common/MassDensity.hpp"
 
 #include "core/FieldNames.hpp"
-#include "formulations/common/KernelSum.hpp"
+#include "sph/KernelSum.hpp"
 
 namespace shizuku {
 

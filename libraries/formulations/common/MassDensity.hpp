@@ -9,18 +9,15 @@
 // neighbours' U, so ρ_i is (u_hot / u_cold) times too large (1e2-1e5 at a Sedov front), the
 // viscosity between the two is switched off and the pre-shock gas is not stopped (the precursor
 // of tests/hard, README "Sedov"). Where the field exists the viscosity uses it.
+#include "core/FieldNames.hpp"
 #include "core/Params.hpp"
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 #include <string>
 
 #include <vector>
 
 namespace shizuku {
-
-namespace field {
-inline constexpr const char* massDensity = "MassDensity";
-} // namespace field
 
 // ρ̂ of the real particles into field::massDensity (declared by the formulation; add it to the
 // ghost fields). `invH` is scratch.

@@ -5,7 +5,7 @@
 // and takes, per particle, the density of the initial particles where they give one (> 0), else
 // the kernel estimate Σ m_j W (KernelSum). Initial particles carry exact per-particle densities
 // (a sharp contact stays sharp); a kernel estimate would smear them over 2h.
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 namespace shizuku {
 

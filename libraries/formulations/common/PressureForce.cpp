@@ -1,7 +1,7 @@
 #include "formulations/common/PressureForce.hpp"
 
 #include "core/FieldNames.hpp"
-#include "formulations/common/PairLoop.hpp"
+#include "sph/PairLoop.hpp"
 
 #include <algorithm>
 

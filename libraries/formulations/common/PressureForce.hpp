@@ -19,7 +19,7 @@
 //       (∂y_i/∂h_i) f̃_i with ñ = Σ x̃ W, f̃ its grad-h factor;
 //   volume SPH (x = V, the evolved volume itself):    Π_i = P_i, g = none.
 // S_i is what the formulation turns into a divergence: (∇·v)_i = -S_i / y_i (-S_i for volume SPH).
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 #include <vector>
 

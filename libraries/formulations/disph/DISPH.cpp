@@ -3,8 +3,8 @@
 #include "core/Error.hpp"
 #include "core/FieldNames.hpp"
 #include "core/ResizeExact.hpp"
-#include "formulations/common/GradH.hpp"
-#include "formulations/common/KernelSum.hpp"
+#include "sph/GradH.hpp"
+#include "sph/KernelSum.hpp"
 #include "formulations/common/MassDensity.hpp"
 #include "formulations/common/ParticleError.hpp"
 #include "formulations/common/PressureForce.hpp"
@@ -103,7 +103,7 @@ void DISPH::computeState(StepContext& ctx) {
     const double* u = p.scalar(field::internalEnergy);
     const double* U = p.scalar(weightField);
     const double* s = p.scalar(field::kernelSum); // q, or n = Σ W with hFrom: number
-    const double* dsdh = p.scalar("KernelSumDh");
+    const double* dsdh = p.scalar(field::kernelSumDh);
     const double* h = p.scalar(field::smoothingLength);
     double* q = p.scalar(field::energyDensity);
     double* rho = p.scalar(field::density);

@@ -2,7 +2,7 @@
 
 #include "core/FieldNames.hpp"
 #include "formulations/common/EosEvaluation.hpp"
-#include "formulations/common/GradH.hpp"
+#include "sph/GradH.hpp"
 #include "formulations/common/PressureForce.hpp"
 
 namespace shizuku {
@@ -27,7 +27,7 @@ void StandardSPH::computeState(StepContext& ctx) {
     Particles& p = ctx.particles;
     const int D = p.dim();
     const double* s = p.scalar(field::kernelSum);
-    const double* dsdh = p.scalar("KernelSumDh");
+    const double* dsdh = p.scalar(field::kernelSumDh);
     const double* h = p.scalar(field::smoothingLength);
     double* rho = p.scalar(field::density);
     double* f = p.scalar(field::gradHFactor);

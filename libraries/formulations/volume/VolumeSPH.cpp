@@ -3,7 +3,7 @@
 #include "core/FieldNames.hpp"
 #include "core/ResizeExact.hpp"
 #include "formulations/common/EosEvaluation.hpp"
-#include "formulations/common/GradH.hpp"
+#include "sph/GradH.hpp"
 #include "formulations/common/ParticleError.hpp"
 #include "formulations/common/PrescribedDensity.hpp"
 #include "formulations/common/PressureForce.hpp"
@@ -111,7 +111,7 @@ void VolumeSPH::computeRates(StepContext& ctx) {
     if (settings_.normalisedDivergence) {
         // Read here, not in computeState: effects' prepare() (walls) may have set P and V.
         const std::size_t all = p.total();
-        const double* dsdh = p.scalar("KernelSumDh");
+        const double* dsdh = p.scalar(field::kernelSumDh);
         resizeExact(phi_, all);
         resizeExact(pressureFactor_, all);
         for (std::size_t i = 0; i < all; ++i) {

@@ -12,7 +12,7 @@
 // the fixed point barely touches, are removed in one step; errors that vary from particle to
 // particle, which the fixed point already removes, are removed as before. For the ideal gas
 // (Γ_u = 1, D = 0) the step is the fixed point itself.
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 #include <vector>
 

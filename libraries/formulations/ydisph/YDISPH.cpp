@@ -3,8 +3,8 @@
 #include "core/FieldNames.hpp"
 #include "core/ResizeExact.hpp"
 #include "formulations/common/EosEvaluation.hpp"
-#include "formulations/common/GradH.hpp"
-#include "formulations/common/KernelSum.hpp"
+#include "sph/GradH.hpp"
+#include "sph/KernelSum.hpp"
 #include "formulations/common/MassDensity.hpp"
 #include "formulations/common/ParticleError.hpp"
 #include "formulations/common/PrescribedDensity.hpp"
@@ -113,7 +113,7 @@ void YDISPH::computeState(StepContext& ctx) {
     // s = Σ Y W, the pressure estimate, and ∂s/∂h. With hFrom: number the h solve summed n = Σ W
     // instead: s is then a second sum at that h, and f̃ (below) is the grad-h factor of n.
     const double* numberSum = p.scalar(field::kernelSum);
-    const double* dndh = p.scalar("KernelSumDh");
+    const double* dndh = p.scalar(field::kernelSumDh);
     if (settings_.hFromNumber) {
         resizeExact(ySum_, n);
         resizeExact(dySumDh_, n);

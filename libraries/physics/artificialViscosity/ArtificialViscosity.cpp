@@ -1,8 +1,8 @@
 #include "physics/artificialViscosity/ArtificialViscosity.hpp"
 
 #include "core/FieldNames.hpp"
-#include "formulations/common/MassDensity.hpp"
-#include "formulations/common/PairLoop.hpp"
+#include "core/FieldNames.hpp"
+#include "sph/PairLoop.hpp"
 
 #include <fmt/format.h>
 

@@ -2,7 +2,7 @@
 
 #include "core/FieldNames.hpp"
 #include "core/ResizeExact.hpp"
-#include "formulations/common/PairLoop.hpp"
+#include "sph/PairLoop.hpp"
 
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 #include "physics/laminarViscosity/LaminarViscosity.hpp"
 
 #include "core/FieldNames.hpp"
-#include "formulations/common/PairLoop.hpp"
+#include "sph/PairLoop.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
-#include "formulations/common/KernelSum.hpp"
+#include "sph/KernelSum.hpp"
 
-#include "formulations/common/PairLoop.hpp"
+#include "sph/PairLoop.hpp"
 
 namespace shizuku {
 

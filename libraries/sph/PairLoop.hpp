@@ -24,7 +24,7 @@
 // geometry of one pair.
 #include "core/FieldNames.hpp"
 #include "core/ResizeExact.hpp"
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // smoothing-length solve makes (KernelSum, KernelSumDh), but for any weight and over the step's
 // pair list. Used where a formulation needs a second kernel sum at the h already solved:
 // Y-DISPH's generalised weight Z = p^α V, and its EOS reconciliation after Y changed.
-#include "formulations/common/StepContext.hpp"
+#include "sph/StepContext.hpp"
 
 #include <vector>
 
