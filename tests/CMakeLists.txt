@@ -55,6 +55,7 @@ add_subdirectory(benchmarks)
 add_subdirectory(freeSurface)
 add_subdirectory(plugins)
 add_subdirectory(registration)
+add_subdirectory(layers)
 add_subdirectory(hard)
 
 # libFuzzer target over the case reader (clang only; etc/runFuzzer.sh builds and runs it).

@@ -3,6 +3,9 @@
 // lives in its own folder with the same set of files (Formulation.cpp/.hpp, README.md).
 //
 // A step asks the formulation, in order:
+// A run starts with one evaluation marked StepContext::startup, then start(), then a normal
+// evaluation; a run continued from a checkpoint calls resume() instead and evaluates nothing
+// (the stored rates are those the next step needs).
 //   smoothingWeights()  -> the weight w_j whose kernel sum sets h (m, U, Y or V)
 //   computeState()      -> after h: density, pressure, sound speed (through the EOS) and any
 //                          formulation field; lists the fields ghosts need (ghostFields())
@@ -28,10 +31,15 @@ public:
     // material (e.g. DISPH needs P = (γ-1) ρ u). Asked before the first evaluation, by the run and
     // by sphSolve -validate alike (Simulation::checkStartup), through the EOS's capabilities.
     virtual std::string materialsLimitation(const Materials& materials) const { return ""; }
-    // Derives the formulation's own variables from the initial density and energy.
-    virtual void initialise(StepContext& ctx) {}
-    // Per-particle weights (length p.total()) for the smoothing-length equation.
-    virtual const double* smoothingWeights(Particles& p) = 0;
+    // After the start-up evaluation: derives the formulation's own variables (V, Y) from its
+    // state (the initial density, energy, pressure).
+    virtual void start(StepContext& ctx) {}
+    // Instead of start() when the run continues from a checkpoint: the particle fields, the
+    // formulation's variables included, are the stored ones and must not be derived again.
+    virtual void resume(StepContext& ctx) {}
+    // Per-particle weights (length p.total()) for the smoothing-length equation; the
+    // evaluation's context gives the particles and whether it is the start-up one.
+    virtual const double* smoothingWeights(const StepContext& ctx) = 0;
     virtual void computeState(StepContext& ctx) = 0;
     virtual std::vector<std::string> ghostFields() const = 0;
     virtual void computeRates(StepContext& ctx) = 0;

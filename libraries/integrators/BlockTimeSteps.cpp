@@ -114,26 +114,27 @@ void BlockTimeSteps::setTop(double top) {
     for (int k = 0; k <= depth; ++k) binSteps_[k] = std::ldexp(top, -k);
 }
 
-void BlockTimeSteps::synchronised(Particles& p, const BlockStepHost& host) {
+void BlockTimeSteps::synchronised(Evaluator& evaluator, const TimeStepSettings& settings) {
+    Particles& p = evaluator.particles();
     const std::size_t n = p.size();
     double* L = p.scalar(limitField);
-    const TimestepCriteria criteria(p, *host.criteria, *host.evolved);
-    const double effect = host.effectLimit();
+    const TimestepCriteria criteria(p, settings, evaluator.evolved());
+    const double effect = evaluator.effectLimit();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) L[i] = std::min(criteria(i), effect);
-    if (settings_.limiter && pairsCover(p, *host.pairs)) {
+    if (settings_.limiter && pairsCover(p, evaluator.pairs())) {
         // (a) over every pair: L_j <= R L_i. The least solution is a shortest-path problem with
         // multiplicative weights R > 1; Dijkstra settles each particle once.
         const double R = settings_.neighbourRatio;
         std::vector<double> H;
-        supports(p, host.supportRatio, H);
+        supports(p, evaluator.supportRatio(), H);
         using Item = std::pair<double, std::uint32_t>;
         std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
         for (std::size_t i = 0; i < n; ++i) {
             if (L[i] < unlimited) queue.push({L[i], static_cast<std::uint32_t>(i)});
         }
         std::vector<char> settled(n, 0);
-        RowReader rows(*host.pairs);
+        RowReader rows(evaluator.pairs());
         while (!queue.empty()) {
             const auto [value, i] = queue.top();
             queue.pop();
@@ -152,7 +153,8 @@ void BlockTimeSteps::synchronised(Particles& p, const BlockStepHost& host) {
     inCycle_ = false;
 }
 
-void BlockTimeSteps::startCycle(Particles& p, double time, double until, const BlockStepHost& host) {
+void BlockTimeSteps::startCycle(Evaluator& evaluator, double time, double until) {
+    Particles& p = evaluator.particles();
     const std::size_t n = p.size();
     const double* L = p.scalar(limitField);
     double smallest = unlimited, largest = 0;
@@ -161,7 +163,7 @@ void BlockTimeSteps::startCycle(Particles& p, double time, double until, const B
         largest = std::max(largest, L[i]);
     }
     double top = smallest < unlimited ? smallest : std::numeric_limits<double>::infinity();
-    host.check(top); // the global step would be this one
+    evaluator.checkStep(top); // the global step would be this one
     int m = 0;
     while (m < settings_.maxLevels && std::ldexp(top, m + 1) <= largest) ++m;
     top = std::ldexp(top, m);
@@ -189,12 +191,12 @@ void BlockTimeSteps::startCycle(Particles& p, double time, double until, const B
     ++cycles_;
 }
 
-double BlockTimeSteps::advance(Particles& p, const std::vector<EvolvedField>& evolved, double& time, double until,
-                               const BlockStepHost& host) {
+double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until, const TimeStepSettings& criteria) {
     using namespace leapfrog;
+    Particles& p = evaluator.particles();
     const int D = p.dim();
-    const auto all = scalars(evolved);
-    if (!inCycle_) startCycle(p, time, until, host);
+    const auto all = scalars(evaluator.evolved());
+    if (!inCycle_) startCycle(evaluator, clock.time, until);
     std::size_t n = p.size();
     double* begin = p.scalar(beginField);
     double* end = p.scalar(endField);
@@ -215,7 +217,7 @@ double BlockTimeSteps::advance(Particles& p, const std::vector<EvolvedField>& ev
     for (std::size_t i = 0; i < n; ++i) nextEnd = std::min(nextEnd, end[i]);
     const double dtSub = stepLength(now, nextEnd);
     const double tEnd = t0_ + tick_ * nextEnd;
-    host.check(dtSub);
+    evaluator.checkStep(dtSub);
     std::size_t count = 0;
     for (std::size_t i = 0; i < n; ++i) {
         active[i] = end[i] == nextEnd ? 1.0 : 0.0;
@@ -242,14 +244,7 @@ double BlockTimeSteps::advance(Particles& p, const std::vector<EvolvedField>& ev
             }
         }
     }
-    activeCount_ = count;
-    total_ = n;
-    try {
-        host.rates(tEnd);
-    } catch (...) {
-        activeCount_ = total_ = 0;
-        throw;
-    }
+    evaluator.evaluate(tEnd, count == n ? EvaluationSet::all : EvaluationSet::active);
     // Rates may have re-sorted the particles: fetch every pointer again. Closing half kicks.
     n = p.size();
     begin = p.scalar(beginField);
@@ -264,32 +259,33 @@ double BlockTimeSteps::advance(Particles& p, const std::vector<EvolvedField>& ev
         }
     }
     now_ = static_cast<std::int64_t>(nextEnd);
-    time = tEnd;
+    clock.time = tEnd;
     ++subSteps_;
     updates_ += count;
     if (now_ == cycleTicks) {
         // Everyone is synchronised: the steps for the next cycle, whose top step is set when it
         // starts (it depends on the next output time).
-        synchronised(p, host);
+        synchronised(evaluator, criteria);
         touched_.clear();
         for (std::size_t i = 0; i < n; ++i) {
             if (active[i] != 0) touched_.push_back(static_cast<std::uint32_t>(i));
         }
     } else {
-        reassign(p, all, host);
+        reassign(evaluator, all, criteria);
     }
-    activeCount_ = total_ = 0; // an evaluation outside a sub-step covers every particle
     return dtSub;
 }
 
-void BlockTimeSteps::reassign(Particles& p, const std::vector<EvolvedField>& all, const BlockStepHost& host) {
+void BlockTimeSteps::reassign(Evaluator& evaluator, const std::vector<EvolvedField>& all,
+                              const TimeStepSettings& settings) {
+    Particles& p = evaluator.particles();
     const std::size_t n = p.size();
     double* binField = p.scalar(field::timeBin);
     double* begin = p.scalar(beginField);
     double* end = p.scalar(endField);
     const double* active = p.scalar(field::timeStepActive);
-    const TimestepCriteria criteria(p, *host.criteria, *host.evolved);
-    const double effect = host.effectLimit();
+    const TimestepCriteria criteria(p, settings, evaluator.evolved());
+    const double effect = evaluator.effectLimit();
     // The coarsest bin whose steps may start at this tick.
     const int coarsest = depth - std::countr_zero(static_cast<std::uint64_t>(now_));
     std::vector<int>& k = bins_;
@@ -311,16 +307,16 @@ void BlockTimeSteps::reassign(Particles& p, const std::vector<EvolvedField>& all
     }
     std::vector<char>& woken = woken_;
     woken.assign(n, 0);
-    if (settings_.limiter && pairsCover(p, *host.pairs)) {
+    if (settings_.limiter && pairsCover(p, evaluator.pairs())) {
         // (a) and (b) as one least fixed point: k_j >= k_i - log2 R for every pair with a
         // particle that takes a step now or was woken. Raising k only shortens steps, so any
         // order of the work list gives the same result.
         const int LR = ratioLevels();
         std::vector<double>& H = supports_;
-        supports(p, host.supportRatio, H);
+        supports(p, evaluator.supportRatio(), H);
         std::vector<std::uint32_t>& work = work_;
         work.assign(touched_.begin(), touched_.end());
-        RowReader rows(*host.pairs);
+        RowReader rows(evaluator.pairs());
         for (std::size_t head = 0; head < work.size(); ++head) {
             const std::size_t x = work[head];
             bool raised = false;

@@ -16,7 +16,7 @@
 // half kick from rates evaluated for them alone (StepContext::active), a new bin, and at the
 // start of the next sub-step their opening half kick. The others are predicted: velocity, u and
 // the evolved fields from their last rates (used by active neighbours), h and the kernel sums by
-// the simulation (Simulation.cpp). When every particle lands in one bin the arithmetic is that
+// the evaluator (simulation/RateEvaluator.cpp). When every particle lands in one bin the arithmetic is that
 // of the global-step leapfrog, bit for bit.
 //
 // The limiter (limiter: true, ratio R = neighbourRatio, a power of two):
@@ -28,6 +28,7 @@
 //      its closing kick completes a leapfrog step of the new length); woken particles pass the
 //      wake on to their own neighbours in the same way.
 #include "core/Params.hpp"
+#include "sph/Evaluator.hpp"
 #include "sph/StepContext.hpp"
 #include "integrators/Integrator.hpp"
 
@@ -44,22 +45,6 @@ struct BlockTimeStepSettings {
     int neighbourRatio = 4;  // R, a power of two
     static ParamList params();
     static BlockTimeStepSettings fromParams(const Params& p);
-};
-
-// What a sub-step needs from the simulation that runs it.
-struct BlockStepHost {
-    // Sets the simulated time and evaluates the rates of the particles whose TimeStepActive field
-    // is 1 (all of them when evaluatingAll()). May re-sort the particles.
-    std::function<void(double time)> rates;
-    // The largest step the effects allow (the minimum of their maxTimestep) in the current state.
-    std::function<double()> effectLimit;
-    // The watchdog on a proposed step (throws when it cannot advance the run).
-    std::function<void(double dt)> check;
-    // The step's candidate pairs (valid after rates()) and H/h of the kernel.
-    const NeighbourList* pairs = nullptr;
-    double supportRatio = 1;
-    const TimeStepSettings* criteria = nullptr;
-    const std::vector<EvolvedField>* evolved = nullptr; // the formulation's (for the criteria)
 };
 
 // How well the limiter's condition holds right now, over the pairs within support.
@@ -81,15 +66,13 @@ public:
     void declareFields(Particles& p) const;
 
     // After an evaluation of every particle at a synchronised time (the start of the run): the
-    // step each particle allows, limited (a), for the next cycle.
-    void synchronised(Particles& p, const BlockStepHost& host);
-    // One sub-step (see above). `time` is advanced to its end; returns its length.
-    double advance(Particles& p, const std::vector<EvolvedField>& evolved, double& time, double until,
-                   const BlockStepHost& host);
+    // step each particle allows under `criteria` and the effects' limit, limited (a), for the
+    // next cycle.
+    void synchronised(Evaluator& evaluator, const TimeStepSettings& criteria);
+    // One sub-step (see above): the rates of its active particles from the evaluator (of all of
+    // them when every particle is active), clock.time advanced to its end; returns its length.
+    double advance(Evaluator& evaluator, Clock& clock, double until, const TimeStepSettings& criteria);
 
-    // During rates(): whether every particle is active, and how many are.
-    bool evaluatingAll() const { return activeCount_ == total_; }
-    std::size_t activeCount() const { return activeCount_; }
     bool inCycle() const { return inCycle_; }
 
     // The step length (simulated time) of bin k in the current cycle.
@@ -117,8 +100,8 @@ public:
     LimiterCheck checkLimiter(const Particles& p, const NeighbourList& pairs, double supportRatio) const;
 
 private:
-    void startCycle(Particles& p, double time, double until, const BlockStepHost& host);
-    void reassign(Particles& p, const std::vector<EvolvedField>& all, const BlockStepHost& host);
+    void startCycle(Evaluator& evaluator, double time, double until);
+    void reassign(Evaluator& evaluator, const std::vector<EvolvedField>& all, const TimeStepSettings& criteria);
     // Simulated time between two ticks of this cycle: exact for whole bins, top 2^(depth-k) 2^-depth.
     double stepLength(double begin, double end) const { return tick_ * (end - begin); }
     void setTop(double top);
@@ -131,7 +114,6 @@ private:
     double tick_ = 0;        // top_ / 2^depth
     double binSteps_[depth + 1] = {}; // top_ / 2^k
     std::int64_t now_ = 0;   // current tick
-    std::size_t activeCount_ = 0, total_ = 0;
     std::uint64_t subSteps_ = 0, updates_ = 0, cycles_ = 0, wakes_ = 0;
     int deepest_ = 0;
     std::vector<std::uint64_t> updatesPerBin_;

@@ -60,6 +60,18 @@ double stableTimestep(const Particles& p, const TimeStepSettings& s, const std::
     return dt;
 }
 
+StepTaken GlobalStepIntegrator::advance(Evaluator& evaluator, Clock& clock, double until) {
+    Particles& p = evaluator.particles();
+    double dt = std::min(stableTimestep(p, timeStep(), evaluator.evolved()), evaluator.effectLimit());
+    evaluator.checkStep(dt);
+    StepTaken s{dt, dt};
+    // Land exactly on `until` instead of overshooting it by a sliver.
+    if (clock.time + dt >= until || clock.time + 1.5 * dt > until) s.taken = std::min(dt, until - clock.time);
+    step(evaluator, clock.time, s.taken);
+    clock.time += s.taken;
+    return s;
+}
+
 void Integrator::restoreState(const std::vector<double>& state) {
     if (!state.empty()) {
         throw std::runtime_error(fmt::format("integrator {} keeps no state beside the particles, but {} values were "

@@ -1,21 +1,21 @@
 #pragma once
 // Time integrators. An integrator advances position, velocity, specific internal energy and the
-// formulation's evolved fields by one step, calling back for fresh rates when it needs them.
+// formulation's evolved fields, asking the Evaluator (sph/Evaluator.hpp) for the rates of each
+// state it makes. Every integrator has one entry point, advance(); what differs between them
+// (one step for all particles, or individual steps with sub-steps) stays inside.
 // Its scratch state lives in particle fields, so it moves with the particles when they are
 // re-sorted and goes into checkpoints.
 #include "core/Registry.hpp"
+#include "sph/Evaluator.hpp"
 #include "sph/StepContext.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
 namespace shizuku {
-
-class BlockTimeSteps;
 
 struct TimeStepSettings {
     double cfl = 0.3;            // Δt ≤ cfl · h_i / v_sig,i
@@ -25,6 +25,13 @@ struct TimeStepSettings {
     double maxDeltaT = 0;        // 0: no cap
     static ParamList params();
     static TimeStepSettings fromParams(const Params& p);
+};
+
+// What one advance() did: the step the criteria chose, and the time it advanced (shorter where
+// the step was cut to land on `until`).
+struct StepTaken {
+    double chosen = 0;
+    double taken = 0;
 };
 
 class Integrator {
@@ -37,18 +44,24 @@ public:
     virtual int evaluationsPerStep() const = 0;
 
     virtual void declareFields(Particles& p, const std::vector<EvolvedField>& evolved) = 0;
-    // Advances from t to t + dt. On entry the rates are those of the state at t; on return they
-    // are those of the new state. `rates()` recomputes them for the current state.
-    virtual void step(Particles& p, const std::vector<EvolvedField>& evolved, double dt,
-                      const std::function<void()>& rates) = 0;
+    // Once, when a run starts (not when it continues from a checkpoint), after the first
+    // evaluation of every particle.
+    virtual void start(Evaluator& evaluator) {}
+    // Advances the state from clock.time by one step (or sub-step) that does not pass `until`.
+    // On entry the rates are those of the state at clock.time; on return they are those of the
+    // new state, and clock.time is its time. The run counts the steps.
+    virtual StepTaken advance(Evaluator& evaluator, Clock& clock, double until) = 0;
+
+    // Whether it evaluates subsets of the particles (EvaluationSet::active): then every model of
+    // the case must allow that (their individualTimeStepsLimitation()).
+    virtual bool evaluatesSubsets() const { return false; }
+    // For the progress line and the final report ("" if it has nothing to add).
+    virtual std::string progress(const Particles& p) const { return ""; }
+    virtual std::string statistics(const Particles& p) const { return ""; }
 
     const TimeStepSettings& timeStep() const { return timeStep_; }
     void setTimeStep(const TimeStepSettings& s) { timeStep_ = s; }
 
-    // Individual (block) time steps, when this integrator was asked for them
-    // (integrator.individualTimeSteps); null: every particle advances with one Δt per step.
-    virtual BlockTimeSteps* blockTimeSteps() { return nullptr; }
-    virtual const BlockTimeSteps* blockTimeSteps() const { return nullptr; }
     // State beside the particle fields that a checkpoint must carry (empty for most).
     virtual std::vector<double> saveState() const { return {}; }
     // Takes back what saveState() gave; throws std::runtime_error if it does not fit.
@@ -56,6 +69,18 @@ public:
 
 private:
     TimeStepSettings timeStep_;
+};
+
+// An integrator that moves every particle with one step: the smallest any particle's criteria
+// and the effects allow, landed exactly on `until`. Leapfrog and RK2 implement step().
+class GlobalStepIntegrator : public Integrator {
+public:
+    StepTaken advance(Evaluator& evaluator, Clock& clock, double until) final;
+
+protected:
+    // One step of length dt from the state at time t; the rates of the states it makes come from
+    // evaluator.evaluate(time of that state).
+    virtual void step(Evaluator& evaluator, double t, double dt) = 0;
 };
 
 using IntegratorRegistry = Registry<Integrator>;

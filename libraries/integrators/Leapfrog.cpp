@@ -2,15 +2,14 @@
 // evaluation per step. Velocity-dependent rates (viscosity) are evaluated at the predicted
 // velocity v(t+dt) ≈ v(t+dt/2) + a(t) dt/2, as in Gadget/SWIFT.
 //
-// With `individualTimeSteps: {...}` each particle takes its own power-of-two step instead
-// (BlockTimeSteps.hpp); Simulation then drives the sub-steps through blockTimeSteps().
+// With `individualTimeSteps: {...}` the factory builds the leapfrog with individual time steps
+// instead (IndividualLeapfrog.hpp), each particle taking its own power-of-two step.
 #include "core/FieldNames.hpp"
-#include "integrators/BlockTimeSteps.hpp"
+#include "integrators/IndividualLeapfrog.hpp"
 #include "integrators/Integrator.hpp"
 #include "integrators/LeapfrogFields.hpp"
 
 #include <memory>
-#include <optional>
 #include <vector>
 
 namespace shizuku {
@@ -20,37 +19,21 @@ namespace {
 using leapfrog::halfName;
 using leapfrog::halfVelocity;
 
-class Leapfrog final : public Integrator {
+class Leapfrog final : public GlobalStepIntegrator {
 public:
-    explicit Leapfrog(std::optional<BlockTimeStepSettings> blocks) {
-        if (blocks) blocks_ = std::make_unique<BlockTimeSteps>(*blocks);
-    }
     std::string name() const override { return "leapfrog"; }
-    std::string describe() const override {
-        std::string s = "kick-drift-kick leapfrog (2nd order, 1 evaluation/step)";
-        if (blocks_) s += ", " + blocks_->describe();
-        return s;
-    }
+    std::string describe() const override { return leapfrog::description; }
     int order() const override { return 2; }
     int evaluationsPerStep() const override { return 1; }
 
     void declareFields(Particles& p, const std::vector<EvolvedField>& evolved) override {
-        p.addVector(halfVelocity);
-        p.addScalar(halfName(field::internalEnergy));
-        for (const auto& e : evolved) p.addScalar(halfName(e.value));
-        if (blocks_) blocks_->declareFields(p);
+        leapfrog::declareHalfFields(p, evolved);
     }
 
-    BlockTimeSteps* blockTimeSteps() override { return blocks_.get(); }
-    const BlockTimeSteps* blockTimeSteps() const override { return blocks_.get(); }
-    std::vector<double> saveState() const override { return blocks_ ? blocks_->state() : std::vector<double>{}; }
-    void restoreState(const std::vector<double>& state) override {
-        if (blocks_) blocks_->restore(state);
-        else Integrator::restoreState(state);
-    }
-
-    void step(Particles& p, const std::vector<EvolvedField>& evolved, double dt,
-              const std::function<void()>& rates) override {
+private:
+    void step(Evaluator& evaluator, double t, double dt) override {
+        Particles& p = evaluator.particles();
+        const std::vector<EvolvedField>& evolved = evaluator.evolved();
         const int D = p.dim();
         auto scalars = leapfrog::scalars(evolved);
         const std::size_t n = p.size();
@@ -77,7 +60,7 @@ public:
                 }
             }
         }
-        rates(); // may re-sort the particles: the closing kicks fetch their arrays again
+        evaluator.evaluate(t + dt); // may re-sort the particles: the closing kicks fetch their arrays again
         const std::size_t m = p.size();
         const std::vector<leapfrog::Kick> closing = leapfrog::kicks(p, scalars, false);
 #pragma omp parallel
@@ -88,9 +71,6 @@ public:
             }
         }
     }
-
-private:
-    std::unique_ptr<BlockTimeSteps> blocks_;
 };
 
 ParamList leapfrogParams() {
@@ -105,9 +85,13 @@ SHIZUKU_REGISTER(integratorRegistry(),
     {"leapfrog", "kick-drift-kick leapfrog, 2nd order, one rate evaluation per step; optional individual time steps",
      leapfrogParams(),
      [](const Params& p) {
-         std::optional<BlockTimeStepSettings> blocks;
-         if (p.given("individualTimeSteps")) blocks = BlockTimeStepSettings::fromParams(p.sub("individualTimeSteps"));
-         auto integrator = std::make_unique<Leapfrog>(blocks);
+         std::unique_ptr<Integrator> integrator;
+         if (p.given("individualTimeSteps")) {
+             integrator = std::make_unique<IndividualLeapfrog>(
+                 BlockTimeStepSettings::fromParams(p.sub("individualTimeSteps")));
+         } else {
+             integrator = std::make_unique<Leapfrog>();
+         }
          integrator->setTimeStep(TimeStepSettings::fromParams(p));
          return integrator;
      }});

@@ -1,6 +1,6 @@
 #pragma once
 // The scratch fields of the kick-drift-kick leapfrog, shared by the global-step integrator
-// (Leapfrog.cpp) and its individual time steps (BlockTimeSteps.cpp): the half-step values
+// (Leapfrog.cpp) and its individual time steps (IndividualLeapfrog, BlockTimeSteps.cpp): the half-step values
 // v_{n+1/2}, u_{n+1/2} and those of every evolved field.
 #include "core/FieldNames.hpp"
 #include "core/Particles.hpp"
@@ -15,11 +15,20 @@ inline constexpr const char* halfVelocity = "LeapfrogHalfVelocity";
 
 inline std::string halfName(const std::string& value) { return "LeapfrogHalf" + value; }
 
+inline constexpr const char* description = "kick-drift-kick leapfrog (2nd order, 1 evaluation/step)";
+
 // Internal energy first, then the formulation's evolved fields.
 inline std::vector<EvolvedField> scalars(const std::vector<EvolvedField>& evolved) {
     std::vector<EvolvedField> all{{field::internalEnergy, field::energyRate}};
     all.insert(all.end(), evolved.begin(), evolved.end());
     return all;
+}
+
+// The half-step fields: v_{1/2}, u_{1/2} and one per evolved field.
+inline void declareHalfFields(Particles& p, const std::vector<EvolvedField>& evolved) {
+    p.addVector(halfVelocity);
+    p.addScalar(halfName(field::internalEnergy));
+    for (const auto& e : evolved) p.addScalar(halfName(e.value));
 }
 
 // The arrays of a leapfrog kick, target = source + w rate: the velocity components (first, in

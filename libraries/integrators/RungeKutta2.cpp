@@ -8,10 +8,10 @@ namespace shizuku {
 
 namespace {
 
-std::string start(const std::string& value) { return "RK2Start" + value; }
+std::string startName(const std::string& value) { return "RK2Start" + value; }
 std::string firstRate(const std::string& rate) { return "RK2FirstRate" + rate; }
 
-class RungeKutta2 final : public Integrator {
+class RungeKutta2 final : public GlobalStepIntegrator {
 public:
     std::string name() const override { return "rk2"; }
     std::string describe() const override { return "Heun RK2 (2nd order, 2 evaluations/step)"; }
@@ -19,17 +19,19 @@ public:
     int evaluationsPerStep() const override { return 2; }
 
     void declareFields(Particles& p, const std::vector<EvolvedField>& evolved) override {
-        p.addVector(start(field::position));
-        p.addVector(start(field::velocity));
+        p.addVector(startName(field::position));
+        p.addVector(startName(field::velocity));
         p.addVector(firstRate(field::acceleration));
         for (const auto& e : scalars(evolved)) {
-            p.addScalar(start(e.value));
+            p.addScalar(startName(e.value));
             p.addScalar(firstRate(e.rate));
         }
     }
 
-    void step(Particles& p, const std::vector<EvolvedField>& evolved, double dt,
-              const std::function<void()>& rates) override {
+private:
+    void step(Evaluator& evaluator, double t, double dt) override {
+        Particles& p = evaluator.particles();
+        const std::vector<EvolvedField>& evolved = evaluator.evolved();
         const int D = p.dim();
         const auto all = scalars(evolved);
         std::size_t n = p.size();
@@ -38,8 +40,8 @@ public:
             double* x = p.component(field::position, k);
             double* v = p.component(field::velocity, k);
             const double* a = p.component(field::acceleration, k);
-            double* x0 = p.component(start(field::position), k);
-            double* v0 = p.component(start(field::velocity), k);
+            double* x0 = p.component(startName(field::position), k);
+            double* v0 = p.component(startName(field::velocity), k);
             double* a0 = p.component(firstRate(field::acceleration), k);
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
@@ -53,7 +55,7 @@ public:
         for (const auto& e : all) {
             double* y = p.scalar(e.value);
             const double* r = p.scalar(e.rate);
-            double* y0 = p.scalar(start(e.value));
+            double* y0 = p.scalar(startName(e.value));
             double* r0 = p.scalar(firstRate(e.rate));
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
@@ -62,15 +64,15 @@ public:
                 y[i] += dt * r[i];
             }
         }
-        rates(); // f(y1); particles may be re-sorted, so pointers are fetched again
+        evaluator.evaluate(t + dt); // f(y1); particles may be re-sorted, so pointers are fetched again
         n = p.size();
         // Corrector: y = y0 + dt/2 (f(y0) + f(y1)); for x the rates are v0 and v1.
         for (int k = 0; k < D; ++k) {
             double* x = p.component(field::position, k);
             double* v = p.component(field::velocity, k);
             const double* a = p.component(field::acceleration, k);
-            const double* x0 = p.component(start(field::position), k);
-            const double* v0 = p.component(start(field::velocity), k);
+            const double* x0 = p.component(startName(field::position), k);
+            const double* v0 = p.component(startName(field::velocity), k);
             const double* a0 = p.component(firstRate(field::acceleration), k);
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
@@ -81,15 +83,14 @@ public:
         for (const auto& e : all) {
             double* y = p.scalar(e.value);
             const double* r = p.scalar(e.rate);
-            const double* y0 = p.scalar(start(e.value));
+            const double* y0 = p.scalar(startName(e.value));
             const double* r0 = p.scalar(firstRate(e.rate));
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n; ++i) y[i] = y0[i] + 0.5 * dt * (r0[i] + r[i]);
         }
-        rates(); // f(y_{n+1}): the next step's first stage and its time step
+        evaluator.evaluate(t + dt); // f(y_{n+1}): the next step's first stage and its time step
     }
 
-private:
     static std::vector<EvolvedField> scalars(const std::vector<EvolvedField>& evolved) {
         std::vector<EvolvedField> all{{field::internalEnergy, field::energyRate}};
         all.insert(all.end(), evolved.begin(), evolved.end());

@@ -22,6 +22,10 @@ struct StepContext {
     // increasing index order (null: all of them). A pass over particles i computes only these,
     // gathering from every neighbour j; the others keep the rates of their last evaluation.
     const std::vector<std::uint32_t>* active = nullptr;
+    // The start-up evaluation, before Formulation::start(): a formulation with its own volume
+    // variable (V, Y) has none yet, and sets h and the density from the masses and the initial
+    // particles instead (formulations/common/PrescribedDensity.hpp). False in every other.
+    bool startup = false;
     double supportRatio() const { return kernel.supportRatio(particles.dim()); }
     std::size_t activeCount() const { return active ? active->size() : particles.size(); }
     std::size_t activeIndex(std::size_t a) const { return active ? (*active)[a] : a; }

@@ -4,7 +4,7 @@
 // that cannot run that way are refused at input time. The Sedov accuracy test is in tests/hard.
 #include "CaseFixture.hpp"
 
-#include "integrators/BlockTimeSteps.hpp"
+#include "integrators/IndividualLeapfrog.hpp"
 #include "simulation/Checkpoint.hpp"
 
 #include <omp.h>
@@ -71,9 +71,9 @@ void expectIdentical(const Simulation& a, const Simulation& b) {
 }
 
 const BlockTimeSteps& blocks(const Simulation& sim) {
-    const BlockTimeSteps* b = sim.integrator().blockTimeSteps();
+    const auto* b = dynamic_cast<const IndividualLeapfrog*>(&sim.integrator());
     if (!b) throw std::logic_error("the case runs with global steps");
-    return *b;
+    return b->blocks();
 }
 
 // ---- One bin is the global leapfrog ----

@@ -5,7 +5,7 @@
 // larger study (tutorials/studies/individualTimeSteps).
 #include "HardCase.hpp"
 
-#include "integrators/BlockTimeSteps.hpp"
+#include "integrators/IndividualLeapfrog.hpp"
 
 namespace shizuku::testing {
 namespace {
@@ -25,7 +25,7 @@ SedovResult sedovWith(const std::string& name, const std::string& steps, const s
     EXPECT_TRUE(allFinite(p));
     const double E = r.sim->initialTotals().energy();
     const double exact = 1.15379 * std::pow(E * 0.05 * 0.05, 0.25);
-    const BlockTimeSteps* b = r.sim->integrator().blockTimeSteps();
+    const BlockTimeSteps* b = &dynamic_cast<const IndividualLeapfrog&>(r.sim->integrator()).blocks();
     SedovResult s{densityPeakRadius(p, 0.25 / 48, 0.48) / exact - 1, energyError(*r.sim), maxOf(p, field::density),
                   b->subSteps(), b->updates()};
     const std::string label = formulation + "-" + name;

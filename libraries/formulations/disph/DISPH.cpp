@@ -68,12 +68,13 @@ const std::vector<double>& DISPH::gammas(const Materials& materials) {
     return gamma_;
 }
 
-void DISPH::initialise(StepContext& ctx) {
+void DISPH::start(StepContext& ctx) {
     lastTime_ = ctx.time;
     gammas(ctx.materials);
 }
 
-const double* DISPH::smoothingWeights(Particles& p) {
+const double* DISPH::smoothingWeights(const StepContext& ctx) {
+    Particles& p = ctx.particles;
     const double* m = p.scalar(field::mass);
     const double* u = p.scalar(field::internalEnergy);
     double* U = p.scalar(weightField);

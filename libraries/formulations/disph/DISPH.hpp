@@ -16,8 +16,9 @@ public:
     std::string describe() const override;
     void declareFields(Particles& p) const override;
     std::string materialsLimitation(const Materials& materials) const override;
-    void initialise(StepContext& ctx) override;
-    const double* smoothingWeights(Particles& p) override;
+    void start(StepContext& ctx) override;
+    void resume(StepContext& ctx) override { start(ctx); } // derives no field: the same
+    const double* smoothingWeights(const StepContext& ctx) override;
     void computeState(StepContext& ctx) override;
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;

@@ -21,7 +21,7 @@ void StandardSPH::declareFields(Particles& p) const {
     p.addScalar(pOverRho2, false);
 }
 
-const double* StandardSPH::smoothingWeights(Particles& p) { return p.scalar(field::mass); }
+const double* StandardSPH::smoothingWeights(const StepContext& ctx) { return ctx.particles.scalar(field::mass); }
 
 void StandardSPH::computeState(StepContext& ctx) {
     Particles& p = ctx.particles;

@@ -10,7 +10,7 @@ public:
     std::string name() const override { return "standardSPH"; }
     std::string describe() const override;
     void declareFields(Particles& p) const override;
-    const double* smoothingWeights(Particles& p) override;
+    const double* smoothingWeights(const StepContext& ctx) override;
     void computeState(StepContext& ctx) override;
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;

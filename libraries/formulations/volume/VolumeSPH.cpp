@@ -38,9 +38,10 @@ void VolumeSPH::declareFields(Particles& p) const {
 
 std::vector<EvolvedField> VolumeSPH::evolvedFields() const { return {{field::volume, field::volumeRate, true}}; }
 
-const double* VolumeSPH::smoothingWeights(Particles& p) {
-    // Before initialise() there is no V yet: h from the masses (see PrescribedDensity.hpp).
-    if (!initialised_) return p.scalar(field::mass);
+const double* VolumeSPH::smoothingWeights(const StepContext& ctx) {
+    Particles& p = ctx.particles;
+    // Before start() there is no V yet: h from the masses (see PrescribedDensity.hpp).
+    if (ctx.startup) return p.scalar(field::mass);
     // Σ_j V_j W ≈ 1, so h = η (V_i / Σ V W)^(1/D) follows the particle's own volume.
     const double* V = p.scalar(field::volume);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -54,20 +55,19 @@ const double* VolumeSPH::smoothingWeights(Particles& p) {
     return V;
 }
 
-void VolumeSPH::initialise(StepContext& ctx) {
+void VolumeSPH::start(StepContext& ctx) {
     Particles& p = ctx.particles;
     lastTime_ = ctx.time;
     const double* m = p.scalar(field::mass);
     const double* rho = p.scalar(field::density);
     double* V = p.scalar(field::volume);
     for (std::size_t i = 0; i < p.size(); ++i) V[i] = m[i] / rho[i];
-    initialised_ = true;
 }
 
 void VolumeSPH::computeState(StepContext& ctx) {
     Particles& p = ctx.particles;
     lastTime_ = ctx.time;
-    if (initialised_) {
+    if (!ctx.startup) {
         const double* m = p.scalar(field::mass);
         const double* V = p.scalar(field::volume);
         double* rho = p.scalar(field::density);
@@ -97,7 +97,7 @@ VolumeSPH::Drift VolumeSPH::measureDrift(const Particles& p) const {
 }
 
 void VolumeSPH::computeRates(StepContext& ctx) {
-    if (!initialised_) return; // the first evaluation only provides the state initialise() needs
+    if (ctx.startup) return; // the start-up evaluation only provides the state start() needs
     Particles& p = ctx.particles;
     const std::size_t n = p.size();
     const double* V = p.scalar(field::volume);

@@ -20,8 +20,9 @@ public:
     std::string name() const override { return "volume"; }
     std::string describe() const override;
     void declareFields(Particles& p) const override;
-    void initialise(StepContext& ctx) override;
-    const double* smoothingWeights(Particles& p) override;
+    void start(StepContext& ctx) override;
+    void resume(StepContext& ctx) override { lastTime_ = ctx.time; }
+    const double* smoothingWeights(const StepContext& ctx) override;
     void computeState(StepContext& ctx) override;
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;
@@ -30,7 +31,7 @@ public:
     std::string statistics() const override;
     std::string individualTimeStepsLimitation() const override { return ""; }
 
-    // Drift diagnostics of the last rate evaluation (and of the first one after initialise).
+    // Drift diagnostics of the last rate evaluation (and of the first one after start).
     struct Drift {
         double sumV = 0;        // Σ V_i over the real particles
         double meanMismatch = 0; // mean |V_i^K / V_i - 1|, V^K = V / Σ_j V_j W_ij
@@ -43,7 +44,6 @@ private:
     Drift measureDrift(const Particles& p) const;
 
     VolumeSPHSettings settings_;
-    bool initialised_ = false;
     double lastTime_ = 0;
     Drift initial_, last_;
     bool haveInitial_ = false;

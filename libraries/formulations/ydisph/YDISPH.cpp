@@ -56,9 +56,10 @@ std::vector<EvolvedField> YDISPH::evolvedFields() const {
     return {{field::pressureVolume, field::pressureVolumeRate, true}};
 }
 
-const double* YDISPH::smoothingWeights(Particles& p) {
-    // Before initialise() there is no Y yet: h from the masses (see PrescribedDensity.hpp).
-    if (!initialised_) return p.scalar(field::mass);
+const double* YDISPH::smoothingWeights(const StepContext& ctx) {
+    Particles& p = ctx.particles;
+    // Before start() there is no Y yet: h from the masses (see PrescribedDensity.hpp).
+    if (ctx.startup) return p.scalar(field::mass);
     if (settings_.hFromNumber) {
         ones_.assign(p.total(), 1.0);
         return ones_.data();
@@ -75,7 +76,7 @@ const double* YDISPH::smoothingWeights(Particles& p) {
     return Y;
 }
 
-void YDISPH::initialise(StepContext& ctx) {
+void YDISPH::start(StepContext& ctx) {
     // Y_i = P_i V_i from the first evaluation's state: P from the EOS at the prescribed density.
     Particles& p = ctx.particles;
     lastTime_ = ctx.time;
@@ -92,13 +93,12 @@ void YDISPH::initialise(StepContext& ctx) {
         }
         Y[i] = pi * m[i] / rho[i];
     }
-    initialised_ = true;
 }
 
 void YDISPH::computeState(StepContext& ctx) {
     Particles& p = ctx.particles;
     lastTime_ = ctx.time;
-    if (!initialised_) {
+    if (ctx.startup) {
         usePrescribedDensity(ctx);
         evaluateEos(ctx);
         if (settings_.massDensityForViscosity) computeMassDensity(ctx, invH_);
@@ -183,7 +183,7 @@ std::vector<std::string> YDISPH::ghostFields() const {
 }
 
 void YDISPH::computeRates(StepContext& ctx) {
-    if (!initialised_) return; // the first evaluation only provides the state initialise() needs
+    if (ctx.startup) return; // the start-up evaluation only provides the state start() needs
     Particles& p = ctx.particles;
     const std::size_t n = p.size();
     PressureWeights w;
@@ -247,7 +247,7 @@ void YDISPH::reconcileOnce(StepContext& ctx) {
 }
 
 void YDISPH::afterUpdate(StepContext& ctx) {
-    if (!initialised_ || settings_.maxIterations == 0) return;
+    if (settings_.maxIterations == 0) return; // (never called for the start-up evaluation)
     Particles& p = ctx.particles;
     const std::size_t n = p.size();
     // p from the time-integrated Y (positions and h are those of the last evaluation).

@@ -24,8 +24,9 @@ public:
     std::string name() const override { return "ydisph"; }
     std::string describe() const override;
     void declareFields(Particles& p) const override;
-    void initialise(StepContext& ctx) override;
-    const double* smoothingWeights(Particles& p) override;
+    void start(StepContext& ctx) override;
+    void resume(StepContext& ctx) override { lastTime_ = ctx.time; }
+    const double* smoothingWeights(const StepContext& ctx) override;
     void computeState(StepContext& ctx) override;
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;
@@ -64,7 +65,6 @@ private:
     double pressureOf(double s) const { return std::max(s, settings_.pressureFloor); }
 
     YDISPHSettings settings_;
-    bool initialised_ = false;
     double lastTime_ = 0; // time of the last evaluated state (afterUpdate's context lags a step)
     std::vector<double> gamma_;    // Γ_i of the last state
     std::vector<double> divScale_; // (∇·v)_i = -S_i * divScale_i

@@ -1,0 +1,21 @@
+#include "integrators/IndividualLeapfrog.hpp"
+
+#include "integrators/LeapfrogFields.hpp"
+
+namespace shizuku {
+
+std::string IndividualLeapfrog::describe() const {
+    return std::string(leapfrog::description) + ", " + blocks_.describe();
+}
+
+void IndividualLeapfrog::declareFields(Particles& p, const std::vector<EvolvedField>& evolved) {
+    leapfrog::declareHalfFields(p, evolved);
+    blocks_.declareFields(p);
+}
+
+StepTaken IndividualLeapfrog::advance(Evaluator& evaluator, Clock& clock, double until) {
+    const double dt = blocks_.advance(evaluator, clock, until, timeStep());
+    return {dt, dt}; // a sub-step is never cut: the cycle's top step was landed on `until`
+}
+
+} // namespace shizuku

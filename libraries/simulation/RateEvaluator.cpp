@@ -1,0 +1,190 @@
+#include "simulation/RateEvaluator.hpp"
+
+#include "core/FieldNames.hpp"
+#include "core/Log.hpp"
+#include "simulation/Watchdog.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace shizuku {
+
+RateEvaluator::RateEvaluator(Pipeline& pipeline, Particles& particles, StageTimers& timers, const Clock& clock,
+                             std::filesystem::path crashDir)
+    : pipeline_(pipeline), particles_(particles), timers_(timers), clock_(clock), crashDir_(std::move(crashDir)) {}
+
+double RateEvaluator::supportRatio() const { return pipeline_.kernel().supportRatio(pipeline_.dim()); }
+
+StepContext RateEvaluator::context(bool partial, bool startup) {
+    StepContext ctx{particles_, pairs_, pipeline_.kernel(), pipeline_.materials(), time_, partial ? &active_ : nullptr};
+    ctx.startup = startup;
+    return ctx;
+}
+
+StepContext RateEvaluator::context() { return context(false, false); }
+
+void RateEvaluator::start(double time) {
+    time_ = time;
+    computeRates(false, true);
+    StepContext ctx = context();
+    pipeline_.formulation().start(ctx);
+    computeRates(false, false);
+}
+
+void RateEvaluator::resume(double time) {
+    time_ = time;
+    StepContext ctx = context();
+    pipeline_.formulation().resume(ctx);
+    for (const auto& e : pipeline_.effects()) e->restored(ctx);
+}
+
+void RateEvaluator::evaluate(double time, EvaluationSet set) {
+    time_ = time;
+    computeRates(set == EvaluationSet::active, false);
+}
+
+void RateEvaluator::afterStep() {
+    StepContext ctx = context();
+    pipeline_.formulation().afterUpdate(ctx);
+}
+
+double RateEvaluator::effectLimit() {
+    double dt = std::numeric_limits<double>::infinity();
+    const StepContext ctx = context();
+    for (const auto& e : pipeline_.effects()) dt = std::min(dt, e->maxTimestep(ctx));
+    return dt;
+}
+
+void RateEvaluator::checkStep(double dt) {
+    checkTimestep(dt, particles_, pairs_, clock_.steps, clock_.time, crashDir_);
+}
+
+// The active particles, and the ones whose state they read: every candidate neighbour of an
+// active particle (ghosts stand for their owners). The h solve and kernel sums are computed for
+// all of these at the current positions, so an active particle sees its neighbours' h, density
+// and pressure exactly as a global step would; the other inactive particles are not read by
+// anyone in this evaluation and are left as they are.
+void RateEvaluator::collectActive() {
+    const std::size_t n = particles_.size();
+    const double* mask = particles_.scalar(field::timeStepActive);
+    active_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (mask[i] != 0) active_.push_back(static_cast<std::uint32_t>(i));
+    }
+    needed_.assign(n, 0);
+    RowReader rows(pairs_);
+    for (std::uint32_t i : active_) {
+        needed_[i] = 1;
+        for (const std::size_t j : rows(i)) needed_[j < n ? j : particles_.ghostOwner(j)] = 1;
+    }
+    solved_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (needed_[i]) solved_.push_back(static_cast<std::uint32_t>(i));
+    }
+}
+
+void RateEvaluator::solveSmoothingLengths(bool partial, bool startup) {
+    const double gamma = supportRatio();
+    const SmoothingLengthSettings& hSettings = pipeline_.smoothingLength();
+    const std::size_t n = particles_.size();
+    // Fetched afresh after every prepare(): adding ghosts reallocates the fields.
+    auto h = [&] { return particles_.scalar(field::smoothingLength); };
+    // Reuse the candidate list while the supports at the start values fit its reach; the solve
+    // below caps h there and asks for a rebuild if a particle wants more.
+    bool fresh = rebuildNeighbours_;
+    if (!fresh) {
+        ScopedStage t(timers_, "neighbour search");
+        fresh = !search_.refresh(particles_);
+        if (!fresh) fresh = !search_.covers(particles_, h(), gamma);
+    }
+    double grow = 1 + pipeline_.neighbourSettings().skin;
+    SmoothingLengthReport r;
+    for (int attempt = 0;; ++attempt) {
+        if (fresh) {
+            ScopedStage t(timers_, "neighbour search");
+            // Only while the list is built: memory held between steps is what a particle costs.
+            std::vector<double> cutoff(n);
+            const double* hs = h();
+            for (std::size_t i = 0; i < n; ++i) cutoff[i] = grow * gamma * hs[i];
+            search_.prepare(particles_, pipeline_.domain(), cutoff);
+            rebuildNeighbours_ = false;
+            ++listBuilds_;
+        }
+        ScopedStage t(timers_, "smoothing length");
+        if (partial) collectActive(); // after prepare(), which may have re-sorted the particles
+        const double* w = pipeline_.formulation().smoothingWeights(context(partial, startup));
+        r = solveSmoothingLength(particles_, search_, pipeline_.kernel(), w, hSettings, h(), particles_.scalar(field::kernelSum),
+                                 particles_.scalar(field::kernelSumDh), partial ? &solved_ : nullptr);
+        maxHIterations_ = std::max(maxHIterations_, r.maxIterations);
+        if (r.unconverged > 0) {
+            spdlog::warn("smoothing length: {} particles did not converge in {} iterations (e.g. id {})",
+                         r.unconverged, hSettings.maxIterations, particles_.ids()[r.worstParticle]);
+        }
+        if (!r.needLargerRadius) break;
+        if (attempt > 30) throw RunError("smoothing length: support kept growing; particles are isolated (set hMax)");
+        // A reused list ran out of reach: rebuild around the capped h. A fresh one did: widen it.
+        if (fresh) grow *= 1.5;
+        fresh = true;
+    }
+    particles_.updateGhosts({field::smoothingLength, field::kernelSum, field::kernelSumDh});
+    pairCount_ += r.neighbours;
+    hSolved_ += partial ? solved_.size() : n;
+}
+
+void RateEvaluator::computeRates(bool partial, bool startup) {
+    solveSmoothingLengths(partial, startup);
+    StepContext ctx = context(partial, startup);
+    Formulation& formulation = pipeline_.formulation();
+    const auto& effects = pipeline_.effects();
+    const auto& names = pipeline_.effectNames();
+    {
+        ScopedStage t(timers_, "state (EOS)");
+        formulation.computeState(ctx);
+        particles_.updateGhosts(formulation.ghostFields());
+    }
+    {
+        ScopedStage t(timers_, "watchdog"); // ρ, P, c, h of the state pass, before any force uses them
+        checkParticles(particles_, pairs_, clock_.steps, time_, "the state (EOS) pass", crashDir_);
+    }
+    for (std::size_t e = 0; e < effects.size(); ++e) {
+        ScopedStage t(timers_, "effect " + names[e]);
+        effects[e]->prepare(ctx);
+        particles_.updateGhosts(effects[e]->ghostFields());
+    }
+    {
+        ScopedStage t(timers_, "forces");
+        const std::size_t n = particles_.total();
+        std::vector<double*> rates{particles_.component(field::acceleration, 0),
+                                   particles_.component(field::acceleration, 1),
+                                   particles_.component(field::acceleration, 2),
+                                   particles_.scalar(field::energyRate), particles_.scalar(field::signalVelocity)};
+        for (const auto& e : pipeline_.evolved()) rates.push_back(particles_.scalar(e.rate));
+        if (partial) {
+            // The inactive particles keep the rates of their last evaluation.
+            for (double* r : rates) {
+                for (std::uint32_t i : active_) r[i] = 0.0;
+            }
+        } else {
+#pragma omp parallel
+            for (double* r : rates) {
+#pragma omp for schedule(static) nowait
+                for (std::size_t i = 0; i < n; ++i) r[i] = 0.0;
+            }
+        }
+        formulation.computeRates(ctx);
+    }
+    for (std::size_t e = 0; e < effects.size(); ++e) {
+        ScopedStage t(timers_, "effect " + names[e]);
+        effects[e]->addRates(ctx);
+    }
+    for (std::size_t e = 0; e < effects.size(); ++e) {
+        ScopedStage t(timers_, "effect " + names[e]);
+        effects[e]->constrainRates(ctx);
+    }
+    ++evaluations_;
+    particleUpdates_ += partial ? active_.size() : particles_.size();
+    ScopedStage t(timers_, "watchdog");
+    checkParticles(particles_, pairs_, clock_.steps, time_, "the rate evaluation", crashDir_);
+}
+
+} // namespace shizuku

@@ -1,0 +1,99 @@
+// Simulation's side of restart (members declared in Simulation.hpp): continuing a run from its
+// checkpoint, the schedules it stored, and writing checkpoints when due. The file format is
+// Checkpoint.hpp's.
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "io/PvdSeries.hpp"
+#include "simulation/Checkpoint.hpp"
+#include "simulation/Simulation.hpp"
+
+#include <cmath>
+#include <system_error>
+
+namespace shizuku {
+
+namespace fs = std::filesystem;
+
+
+bool Simulation::readCheckpointIfRestarting() {
+    const RunControl& control = pipeline_.control();
+    if (control.startFrom != "latestTime") return false;
+    const fs::path file = case_.file(checkpointPath({}).string()); // confined: checkpoint/ may be a link
+    std::error_code ec;
+    if (!fs::exists(file, ec)) {
+        spdlog::warn("startFrom latestTime: there is no checkpoint '{}' yet; starting from {}", file.string(),
+                     control.initialParticles);
+        return false;
+    }
+    restart_ = readCheckpoint(file, particles_, pipeline_.materials().size());
+    clock_.time = restart_->time;
+    clock_.steps = restart_->steps;
+    outputIndex_ = static_cast<int>(restart_->outputIndex);
+    initialTotals_ = restart_->initialTotals;
+    try {
+        pipeline_.integrator().restoreState(restart_->integratorState);
+    } catch (const std::runtime_error& e) {
+        throw InputError(file.string(), 0, "", e.what());
+    }
+    // The stored rates are those of the last evaluation, which the next step's first half-kick
+    // uses: evaluating them again (at the corrected rather than the predicted velocity, from a
+    // re-solved h) would change the run. So the run is not started again: the formulation and
+    // the effects resume from the stored state instead.
+    evaluator_.resume(clock_.time);
+    started_ = true;
+    spdlog::info("Restart from {} at t = {:.17g}, step {}", file.string(), clock_.time, clock_.steps);
+    return true;
+}
+
+void Simulation::restoreSchedule(double& nextWrite, double& nextCheckpoint) const {
+    if (!restart_) return;
+    const RunControl& control = pipeline_.control();
+    // The stored times, unless the interval was changed since (then the new one counts from now).
+    auto keep = [&](double stored, double& next, double interval) {
+        if (interval > 0 && std::isfinite(stored) && stored > clock_.time &&
+            stored <= clock_.time + interval + 1e-9 * (interval + std::abs(clock_.time))) {
+            next = stored;
+        }
+    };
+    if (control.writeControl == "runTime") keep(restart_->nextWrite, nextWrite, control.writeInterval);
+    keep(restart_->nextCheckpoint, nextCheckpoint, control.checkpointInterval);
+}
+
+bool Simulation::continuesSeries() {
+    if (!restart_) return false;
+    openSeries();
+    return true;
+}
+
+bool Simulation::outputWrittenAt(double time) const {
+    return series_ && !series_->entries().empty() && series_->entries().back().time == time;
+}
+
+void Simulation::checkpointIfDue(double nextWrite, double& nextCheckpoint) {
+    const RunControl& control = pipeline_.control();
+    bool due = control.checkpointEverySteps > 0 &&
+               clock_.steps % static_cast<std::uint64_t>(control.checkpointEverySteps) == 0;
+    if (control.checkpointInterval > 0 && clock_.time >= nextCheckpoint * (1 - 1e-12)) {
+        due = true;
+        while (nextCheckpoint <= clock_.time * (1 + 1e-12)) nextCheckpoint += control.checkpointInterval;
+    }
+    if (due) saveCheckpoint(nextWrite, nextCheckpoint);
+}
+
+void Simulation::saveCheckpoint(double nextWrite, double nextCheckpoint) {
+    ScopedStage t(timers_, "checkpoint");
+    CheckpointState s;
+    s.time = clock_.time;
+    s.steps = clock_.steps;
+    s.nextWrite = nextWrite;
+    s.nextCheckpoint = nextCheckpoint;
+    s.outputIndex = outputIndex_;
+    s.initialTotals = initialTotals_;
+    s.integratorState = pipeline_.integrator().saveState();
+    case_.outputDirectory("checkpoint");
+    writeCheckpoint(checkpointPath(case_.dir()), particles_, s);
+    // A run continued from this checkpoint starts with a fresh neighbour list: so does this one.
+    evaluator_.rebuildNeighbours();
+}
+
+} // namespace shizuku

@@ -1,0 +1,52 @@
+#pragma once
+// What an integrator needs from the rest of the step: the rates of the current state, and the
+// limits on the next step. The simulation's RateEvaluator implements it (neighbour search, h solve,
+// formulation passes, effects); an integrator sees only this, so integrators do not know how rates
+// are made, and a contributor that adds rates (self-gravity, a distributed run's halo exchange)
+// joins the evaluator, not every integrator.
+#include "core/Particles.hpp"
+#include "neighbours/NeighbourList.hpp"
+#include "sph/StepContext.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace shizuku {
+
+// The run's simulated time and completed steps. Integrators advance `time`; the run counts steps.
+struct Clock {
+    double time = 0;
+    std::uint64_t steps = 0;
+};
+
+// Which particles an evaluation computes rates for.
+enum class EvaluationSet {
+    all,   // every real particle
+    active // the particles whose field::timeStepActive is 1 (individual time steps); the others
+           // keep the rates of their last evaluation
+};
+
+class Evaluator {
+public:
+    virtual ~Evaluator() = default;
+    // Evaluates the rates (acceleration, du/dt, the evolved fields' rates, signal velocity) of the
+    // current particle state, which is that of simulated time `time`. May re-sort the particles:
+    // an integrator fetches its field pointers again afterwards.
+    virtual void evaluate(double time, EvaluationSet set = EvaluationSet::all) = 0;
+    // The largest step the effects allow (the minimum of their maxTimestep) in the state last evaluated.
+    virtual double effectLimit() = 0;
+    // The watchdog on a proposed step of length dt from the state last evaluated: throws a
+    // RunError naming the particle that limits it when the run cannot advance (dt not finite, or
+    // too small to move the clock).
+    virtual void checkStep(double dt) = 0;
+
+    virtual Particles& particles() = 0;
+    // The candidate pairs of the last evaluation (a superset of the pairs within support).
+    virtual const NeighbourList& pairs() const = 0;
+    // H/h of the case's kernel.
+    virtual double supportRatio() const = 0;
+    // The formulation's evolved fields (besides position, velocity and internal energy).
+    virtual const std::vector<EvolvedField>& evolved() const = 0;
+};
+
+} // namespace shizuku

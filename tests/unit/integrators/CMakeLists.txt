@@ -1,0 +1,1 @@
+shizuku_test(test_integrators SOURCES AdvanceTest.cpp LIBS Shizuku::integrators)
