@@ -55,6 +55,9 @@ public:
     virtual std::string individualTimeStepsLimitation() const {
         return "it has not been adapted to them (it assumes every particle is evaluated at every step)";
     }
+    // Whether computeRates() evaluates the pair terms effects hand over in ctx.pairTerms
+    // (sph/PairTerms.hpp) in its force loop; the built-in formulations do (PressureForce.hpp).
+    virtual bool evaluatesPairTerms() const { return false; }
     // Memory it keeps between steps besides the particle fields (per-particle scratch), in bytes.
     virtual std::size_t scratchBytes() const { return 0; }
 };

@@ -43,6 +43,11 @@ public:
     virtual void checkMaterials(const Materials& materials) const {}
     // The largest time step this effect allows (e.g. a heating time scale).
     virtual double maxTimestep(const StepContext& ctx) const { return std::numeric_limits<double>::infinity(); }
+    // Whether this effect's pair term goes into the formulation's force loop (sph/PairTerms.hpp).
+    // Asked once, when the pipeline is assembled, and only when the formulation's loop evaluates
+    // pair terms. True: the effect fills in ctx.pairTerms in prepare() at every evaluation and adds
+    // none of those terms in addRates(). False (the default): it runs its own pass.
+    virtual bool usePairTerms() { return false; }
     // Individual time steps: an evaluation computes only the particles of ctx.active (the others
     // keep their rates). "" if this effect honours that; otherwise why not (the case is refused).
     virtual std::string individualTimeStepsLimitation() const {

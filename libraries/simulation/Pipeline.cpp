@@ -65,6 +65,11 @@ Pipeline::Pipeline(const Case& c) : case_(c) {
     readControl();
     buildModels();
     checkIndividualTimeSteps();
+    // The pair terms the formulation's force loop evaluates for the effects (sph/PairTerms.hpp):
+    // chosen here, once, so that a scene without such an effect runs the plain loop.
+    if (formulation_->evaluatesPairTerms()) {
+        for (const auto& e : effects_) e->usePairTerms();
+    }
     c.requireAllRead();
 }
 

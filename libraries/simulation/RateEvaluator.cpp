@@ -134,6 +134,8 @@ void RateEvaluator::solveSmoothingLengths(bool partial, bool startup) {
 void RateEvaluator::computeRates(bool partial, bool startup) {
     solveSmoothingLengths(partial, startup);
     StepContext ctx = context(partial, startup);
+    PairTerms pairTerms; // what the effects hand to the force loop in this evaluation
+    ctx.pairTerms = &pairTerms;
     Formulation& formulation = pipeline_.formulation();
     const auto& effects = pipeline_.effects();
     const auto& names = pipeline_.effectNames();

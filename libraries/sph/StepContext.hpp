@@ -6,6 +6,7 @@
 #include "eos/Materials.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourList.hpp"
+#include "sph/PairTerms.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -26,6 +27,9 @@ struct StepContext {
     // variable (V, Y) has none yet, and sets h and the density from the masses and the initial
     // particles instead (formulations/common/PrescribedDensity.hpp). False in every other.
     bool startup = false;
+    // The pair terms effects hand to the formulation's force loop in this evaluation (PairTerms.hpp);
+    // null where no evaluator made the context (the effects then run their own passes).
+    PairTerms* pairTerms = nullptr;
     double supportRatio() const { return kernel.supportRatio(particles.dim()); }
     std::size_t activeCount() const { return active ? active->size() : particles.size(); }
     std::size_t activeIndex(std::size_t a) const { return active ? (*active)[a] : a; }

@@ -4,16 +4,42 @@
 #include "sph/PairLoop.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace shizuku {
 
 namespace {
 
-// Cross = whether the pair weight carries the g_i x̃_j term; a template flag so that the common
-// case (no cross term) has nothing extra in its inner loop.
-template <class K, int D, bool Cross>
+// The artificial viscosity's per-particle inputs for the fused loop: α_i and B_i as arrays (1 and
+// α where the effect has none, so that α_ij = (α + α)/2 = α and s_ij = 1 exactly, as in its own pass).
+struct ViscosityArrays {
+    const double* rho = nullptr;
+    const double* alpha = nullptr;
+    const double* balsara = nullptr;
+    double beta = 3;
+    std::vector<double> ownAlpha, ownBalsara; // the filled-in constants, when needed
+    ViscosityArrays(const ViscosityPairTerm& t, std::size_t total) : rho(t.density), beta(t.beta) {
+        if (t.alphaOf) {
+            alpha = t.alphaOf;
+        } else {
+            ownAlpha.assign(total, t.alpha);
+            alpha = ownAlpha.data();
+        }
+        if (t.balsara) {
+            balsara = t.balsara;
+        } else {
+            ownBalsara.assign(total, 1.0);
+            balsara = ownBalsara.data();
+        }
+    }
+};
+
+// Cross = whether the pair weight carries the g_i x̃_j term; Visc = whether the artificial
+// viscosity's pair term (sph/PairTerms.hpp) is evaluated in the same loop. Template flags, so that
+// the common cases have nothing extra in their inner loop.
+template <class K, int D, bool Cross, bool Visc>
 void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::vector<double>& invH,
-                  double* divergenceSum) {
+                  double* divergenceSum, const ViscosityArrays* av) {
     Particles& p = ctx.particles;
     const double* m = p.scalar(field::mass);
     const double* c = p.scalar(field::soundSpeed);
@@ -35,6 +61,10 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::v
         xp[k] = p.component(field::position, std::min(k, D - 1));
         v[k] = p.component(field::velocity, std::min(k, D - 1));
     }
+    const double* rho = Visc ? av->rho : nullptr;
+    const double* alpha = Visc ? av->alpha : nullptr;
+    const double* balsara = Visc ? av->balsara : nullptr;
+    const double beta = Visc ? av->beta : 0.0;
     const std::size_t nActive = ctx.activeCount(); // all real particles, or the active ones
     // Candidates beyond both supports add exact zeros (f'(q >= 1) = 0); only the signal velocity
     // needs the mask. Scalar accumulators so that the inner loop vectorises.
@@ -52,8 +82,10 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::v
             const double xi[3] = {xp[0][i], xp[1][i], xp[2][i]}, vi[3] = {v[0][i], v[1][i], v[2][i]};
             const double invHi = iH[i], gni = gn[i], ci = c[i], xI = x[i], piI = pi[i];
             const double gI = Cross ? g[i] : 0.0, xtI = Cross ? xt[i] : 0.0;
+            const double rhoI = Visc ? rho[i] : 0.0, alphaI = Visc ? alpha[i] : 0.0, bI = Visc ? balsara[i] : 0.0;
             double ax = 0, ay = 0, az = 0, S = 0, vs = 0;
-#pragma omp simd reduction(+ : ax, ay, az, S) reduction(max : vs)
+            double vx = 0, vy = 0, vz = 0, dU = 0, vsV = 0; // the viscosity's, kept apart as its own pass did
+#pragma omp simd reduction(+ : ax, ay, az, S, vx, vy, vz, dU) reduction(max : vs, vsV)
             for (std::size_t s = 0; s < count; ++s) {
                 const std::uint32_t j = idx[s];
                 const double dx = xi[0] - xp[0][j];
@@ -82,7 +114,25 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::v
                 S += xij * dWi * vd;
                 const double w = vd * invr;
                 const double sig = ci + c[j] - 3.0 * (w < 0 ? w : 0.0);
-                vs = std::max(vs, (ui < 1.0 || uj < 1.0) ? sig : 0.0);
+                const bool within = ui < 1.0 || uj < 1.0;
+                vs = std::max(vs, within ? sig : 0.0);
+                if constexpr (Visc) {
+                    // Only approaching pairs; beyond support the gradients are exact zeros. The
+                    // expressions are the effect's own (w = v·r / r, not v·r times 1/r), so that
+                    // each pair term is the same number; only the order of the sum differs.
+                    const bool approaching = vd < 0 && r2 > 0;
+                    const double wr = r2 > 0 ? vd / r : 0.0;
+                    const double vsig = ci + c[j] - beta * wr;
+                    const double sw = 0.5 * (bI + balsara[j]);
+                    const double aij = 0.5 * (alphaI + alpha[j]);
+                    const double Pi = approaching ? -0.5 * aij * sw * vsig * wr * 2.0 / (rhoI + rho[j]) : 0.0;
+                    const double mPig = m[j] * Pi * (0.5 * (dWi + dWj));
+                    vx -= mPig * dx;
+                    vy -= mPig * dy;
+                    vz -= mPig * dz;
+                    dU += 0.5 * mPig * vd;
+                    vsV = std::max(vsV, approaching && within ? vsig : 0.0);
+                }
             }
             const double invM = 1.0 / m[i];
             a[0][i] += ax * invM;
@@ -90,6 +140,13 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::v
             if constexpr (D > 2) a[2][i] += az * invM;
             dudt[i] += xI * piI * S * invM;
             vsig[i] = std::max({vsig[i], vs, 2.0 * c[i]});
+            if constexpr (Visc) {
+                a[0][i] += vx;
+                if constexpr (D > 1) a[1][i] += vy;
+                if constexpr (D > 2) a[2][i] += vz;
+                dudt[i] += dU;
+                vsig[i] = std::max(vsig[i], vsV);
+            }
             if (divergenceSum) divergenceSum[i] = S;
         }
     }
@@ -100,9 +157,17 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::v
 void addPressureForces(const StepContext& ctx, const PressureWeights& w, std::vector<double>& invH,
                        double* divergenceSum) {
     computeInverseSupport(ctx.particles, ctx.supportRatio(), invH);
+    std::optional<ViscosityArrays> av;
+    if (ctx.pairTerms && ctx.pairTerms->viscosity) av.emplace(*ctx.pairTerms->viscosity, ctx.particles.total());
+    const ViscosityArrays* v = av ? &*av : nullptr;
     withKernel(ctx.kernel, ctx.particles.dim(), [&]<class K, int D>() {
-        if (w.g) pressurePass<K, D, true>(ctx, w, invH, divergenceSum);
-        else pressurePass<K, D, false>(ctx, w, invH, divergenceSum);
+        if (w.g) {
+            if (v) pressurePass<K, D, true, true>(ctx, w, invH, divergenceSum, v);
+            else pressurePass<K, D, true, false>(ctx, w, invH, divergenceSum, v);
+        } else {
+            if (v) pressurePass<K, D, false, true>(ctx, w, invH, divergenceSum, v);
+            else pressurePass<K, D, false, false>(ctx, w, invH, divergenceSum, v);
+        }
     });
 }
 

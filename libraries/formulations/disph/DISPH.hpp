@@ -19,6 +19,7 @@ public:
     void start(StepContext& ctx) override;
     void resume(StepContext& ctx) override { start(ctx); } // derives no field: the same
     const double* smoothingWeights(const StepContext& ctx) override;
+    bool evaluatesPairTerms() const override { return true; } // through addPressureForces
     void computeState(StepContext& ctx) override;
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;

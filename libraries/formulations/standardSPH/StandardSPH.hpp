@@ -11,6 +11,7 @@ public:
     std::string describe() const override;
     void declareFields(Particles& p) const override;
     const double* smoothingWeights(const StepContext& ctx) override;
+    bool evaluatesPairTerms() const override { return true; } // through addPressureForces
     void computeState(StepContext& ctx) override;
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;

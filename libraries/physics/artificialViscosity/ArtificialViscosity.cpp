@@ -1,7 +1,6 @@
 #include "physics/artificialViscosity/ArtificialViscosity.hpp"
 
 #include "core/FieldNames.hpp"
-#include "core/FieldNames.hpp"
 #include "sph/PairLoop.hpp"
 
 #include <fmt/format.h>
@@ -11,15 +10,15 @@
 namespace shizuku {
 
 ArtificialViscosity::ArtificialViscosity(double alpha, double beta, bool balsara,
-                                         std::optional<ViscositySwitch> alphaSwitch)
-    : alpha_(alpha), beta_(beta), balsara_(balsara), switch_(alphaSwitch) {}
+                                         std::optional<ViscositySwitch> alphaSwitch, bool forceLoop)
+    : alpha_(alpha), beta_(beta), balsara_(balsara), switch_(alphaSwitch), forceLoop_(forceLoop) {}
 
 std::string ArtificialViscosity::describe() const {
     std::string a = switch_ ? fmt::format("alpha = {:g}..{:g} (Morris & Monaghan switch, decay {:g})",
                                           switch_->alphaMin(), switch_->alphaMax(), switch_->decay())
                             : fmt::format("alpha = {:g}", alpha_);
-    return fmt::format("artificialViscosity (Monaghan 1997 signal velocity, {}, beta = {:g}, Balsara {})", a, beta_,
-                       balsara_ ? "on" : "off");
+    return fmt::format("artificialViscosity (Monaghan 1997 signal velocity, {}, beta = {:g}, Balsara {}{})", a, beta_,
+                       balsara_ ? "on" : "off", fused_ ? ", in the formulation's force loop" : "");
 }
 
 void ArtificialViscosity::declareFields(Particles& p) const {
@@ -47,8 +46,22 @@ const double* viscosityDensity(const Particles& p) {
 }
 } // namespace
 
-// ∇·v and |∇×v| for the Balsara switch and the time-dependent α; then both switches.
+// ∇·v and |∇×v| for the Balsara switch and the time-dependent α; then both switches; then the
+// pair term for the formulation's force loop, when it evaluates it.
 void ArtificialViscosity::prepare(StepContext& ctx) {
+    computeSwitches(ctx);
+    if (!fused_ || !ctx.pairTerms) return;
+    const Particles& p = ctx.particles;
+    ViscosityPairTerm t;
+    t.alpha = alpha_;
+    t.beta = beta_;
+    t.alphaOf = switch_ ? p.scalar(field::viscosityAlpha) : nullptr;
+    t.balsara = balsara_ ? p.scalar(field::balsara) : nullptr;
+    t.density = viscosityDensity(p);
+    ctx.pairTerms->viscosity = t;
+}
+
+void ArtificialViscosity::computeSwitches(StepContext& ctx) {
     if (!balsara_ && !switch_) return;
     Particles& p = ctx.particles;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
@@ -101,6 +114,7 @@ void ArtificialViscosity::restored(const StepContext& ctx) {
 }
 
 void ArtificialViscosity::addRates(StepContext& ctx) {
+    if (fused_ && ctx.pairTerms) return; // the formulation's force loop added them
     Particles& p = ctx.particles;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
@@ -150,7 +164,10 @@ SHIZUKU_REGISTER(effectRegistry(),
       ParamSpec::real("alphaMin", 0.1, "given: time-dependent alpha per particle (Morris & Monaghan 1997) "
                                        "between alphaMin and alpha")
           .atLeast(0).atMost(10),
-      ParamSpec::real("decay", 0.1, "with alphaMin: alpha decays to alphaMin over h / (decay c)").above(0).atMost(1)},
+      ParamSpec::real("decay", 0.1, "with alphaMin: alpha decays to alphaMin over h / (decay c)").above(0).atMost(1),
+      ParamSpec::flag("forceLoop", true,
+                      "evaluate the pair term inside the formulation's force loop where it can (one pass over the "
+                      "neighbours); false: a pass of its own (the same terms, summed in another order)")},
      [](const Params& p, int) {
          // With alpha = beta = 0 every pair term is zero but the pair pass still runs (a fifth of
          // a dam-break step): refuse it rather than spend time on nothing.
@@ -168,7 +185,8 @@ SHIZUKU_REGISTER(effectRegistry(),
          } else if (p.given("decay")) {
              throw p.error("decay", "decay applies to the time-dependent alpha only: give alphaMin as well");
          }
-         return std::make_unique<ArtificialViscosity>(p.real("alpha"), p.real("beta"), p.flag("balsara"), sw);
+         return std::make_unique<ArtificialViscosity>(p.real("alpha"), p.real("beta"), p.flag("balsara"), sw,
+                                                      p.flag("forceLoop"));
      }});
 } // namespace
 

@@ -12,7 +12,10 @@ namespace shizuku {
 
 class ArtificialViscosity final : public Effect {
 public:
-    ArtificialViscosity(double alpha, double beta, bool balsara, std::optional<ViscositySwitch> alphaSwitch = {});
+    // forceLoop: hand the pair term to the formulation's force loop where it evaluates one
+    // (sph/PairTerms.hpp); false: a pass of its own (the same terms, summed in another order).
+    ArtificialViscosity(double alpha, double beta, bool balsara, std::optional<ViscositySwitch> alphaSwitch = {},
+                        bool forceLoop = true);
     std::string type() const override { return "artificialViscosity"; }
     std::string describe() const override;
     void declareFields(Particles& p) const override;
@@ -21,11 +24,15 @@ public:
     void addRates(StepContext& ctx) override;
     void restored(const StepContext& ctx) override;
     std::string individualTimeStepsLimitation() const override { return ""; }
+    bool usePairTerms() override { return fused_ = forceLoop_; }
 
 private:
+    void computeSwitches(StepContext& ctx);
     double alpha_, beta_;
     bool balsara_;
     std::optional<ViscositySwitch> switch_;
+    bool forceLoop_ = true; // asked for
+    bool fused_ = false;    // granted: the formulation's force loop evaluates the pair term
     std::vector<double> invH_;
 };
 
