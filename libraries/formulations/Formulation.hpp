@@ -7,8 +7,11 @@
 //   computeState()      -> after h: density, pressure, sound speed (through the EOS) and any
 //                          formulation field; lists the fields ghosts need (ghostFields())
 //   computeRates()      -> acceleration, du/dt, rates of its own evolved fields, signal velocity
-// The integrator advances position, velocity, u and every evolvedFields() pair.
+// The integrator advances position, velocity, u and every evolvedFields() pair. What the effects
+// may rely on about the state (the evolved volume, whether a boundary may override P and ρ, the
+// viscosity's density) is stateContract(), sph/StateContract.hpp.
 #include "core/Registry.hpp"
+#include "sph/StateContract.hpp"
 #include "sph/StepContext.hpp"
 
 #include <string>
@@ -36,6 +39,10 @@ public:
     virtual std::vector<std::string> ghostFields() const = 0;
     virtual void computeRates(StepContext& ctx) = 0;
     virtual std::vector<EvolvedField> evolvedFields() const { return {}; }
+    // What effects may rely on about this formulation's state; the run binds every effect to it
+    // (Effect::bind) before they declare their fields. The default promises nothing: no evolved
+    // volume, no boundary override of P and ρ, the viscosity on Density.
+    virtual StateContract stateContract() const { return {}; }
     // Called by the integrator after it changed the state (e.g. EOS reconciliation of Y).
     virtual void afterUpdate(StepContext& ctx) {}
     // A line of per-run statistics for the final report ("" if none).

@@ -3,6 +3,7 @@
 // walls, conduction, heating... An effect that the case does not list is never constructed,
 // so it allocates no field and costs no time.
 #include "core/Registry.hpp"
+#include "sph/StateContract.hpp"
 #include "sph/StepContext.hpp"
 #include "neighbours/Domain.hpp"
 
@@ -18,6 +19,10 @@ public:
     // The registered type name, and the instance name the case gave it.
     virtual std::string type() const = 0;
     virtual std::string describe() const = 0;
+    // What the formulation tells the effects about its state (sph/StateContract.hpp), given once
+    // before declareFields(): an effect that depends on the formulation keeps what it needs here
+    // (and refuses, in declareFields(), a formulation whose contract it cannot work with).
+    virtual void bind(const StateContract& formulation) {}
     virtual void declareFields(Particles& p) const {}
     // Fields this effect computes per particle before addRates() that ghosts must carry.
     virtual std::vector<std::string> ghostFields() const { return {}; }

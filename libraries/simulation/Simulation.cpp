@@ -173,7 +173,8 @@ Simulation::Simulation(const Case& c) : case_(c) {
 
     particles_ = Particles(dim_);
     formulation_->declareFields(particles_);
-    for (const auto& e : effects_) e->declareFields(particles_);
+    const StateContract contract = formulation_->stateContract(); // what effects may rely on
+    for (const auto& e : effects_) { e->bind(contract); e->declareFields(particles_); }
     evolved_ = formulation_->evolvedFields();
     integrator_->declareFields(particles_, evolved_);
     if (!readCheckpointIfRestarting()) readInitialParticles();

@@ -143,6 +143,14 @@ void DISPH::computeState(StepContext& ctx) {
     if (massDensityForViscosity_) computeMassDensity(ctx, invH_);
 }
 
+// P = (γ-1) q comes from the kernel sum q = Σ U W, fixed before the effects' prepare(): no boundary
+// override of P and ρ would reach the force. The volume U / q is derived, not evolved.
+StateContract DISPH::stateContract() const {
+    StateContract s;
+    s.viscosityDensity = massDensityForViscosity_ ? field::massDensity : field::density;
+    return s;
+}
+
 std::vector<std::string> DISPH::ghostFields() const {
     std::vector<std::string> g = {field::density, field::pressure, field::soundSpeed, weightField, factorField};
     if (hFromNumber_) g.push_back(crossField);

@@ -21,6 +21,7 @@ public:
     void computeState(StepContext& ctx) override;
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;
+    StateContract stateContract() const override;
     std::string individualTimeStepsLimitation() const override { return ""; }
     std::size_t scratchBytes() const override { return heldBytes(gamma_, invH_); }
 

@@ -40,6 +40,20 @@ void StandardSPH::computeState(StepContext& ctx) {
     evaluateEos(ctx);
 }
 
+// The force reads f P / ρ² built in computeRates, after the effects' prepare(): a boundary may set
+// P and ρ there, with f = 1 (such a particle has no h-dynamics of its own).
+StateContract StandardSPH::stateContract() const {
+    StateContract s;
+    s.boundaryOverride = BoundaryStateOverride{
+        [](Particles& p, std::span<const std::size_t> indices) {
+            double* f = p.scalar(field::gradHFactor);
+            for (const std::size_t i : indices) f[i] = 1.0;
+        },
+        {field::gradHFactor},
+        {}};
+    return s;
+}
+
 std::vector<std::string> StandardSPH::ghostFields() const {
     return {field::density, field::pressure, field::soundSpeed, field::gradHFactor};
 }
@@ -49,8 +63,8 @@ void StandardSPH::computeRates(StepContext& ctx) {
     // Standard SPH is the pressure-weighted pair force with volume weight x = m and Π = f P / ρ²
     // (common/PressureForce.hpp): dv_i/dt = -Σ m_j (Π_i ∇_i W(h_i) + Π_j ∇_i W(h_j)),
     // du_i/dt = Π_i Σ m_j v_ij·∇_i W(h_i). Π from the state as the effects' prepare() left it
-    // (walls set P and ρ of their particles there), ghosts included: their ρ, P and f are
-    // already updated.
+    // (a boundary may override P, ρ and f there: stateContract()), ghosts included: their ρ, P
+    // and f are already updated.
     const double* rho = p.scalar(field::density);
     const double* P = p.scalar(field::pressure);
     const double* f = p.scalar(field::gradHFactor);

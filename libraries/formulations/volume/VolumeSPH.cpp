@@ -38,6 +38,24 @@ void VolumeSPH::declareFields(Particles& p) const {
 
 std::vector<EvolvedField> VolumeSPH::evolvedFields() const { return {{field::volume, field::volumeRate, true}}; }
 
+// V is the evolved volume (δ-SPH acts on it). The force reads P and V in computeRates, after the
+// effects' prepare(): a boundary may set P and ρ there, with V = m / ρ, whose rate it then holds
+// at zero (the override replaces V every evaluation).
+StateContract VolumeSPH::stateContract() const {
+    StateContract s;
+    s.evolvedVolume = evolvedFields().front();
+    s.boundaryOverride = BoundaryStateOverride{
+        [](Particles& p, std::span<const std::size_t> indices) {
+            const double* m = p.scalar(field::mass);
+            const double* rho = p.scalar(field::density);
+            double* V = p.scalar(field::volume);
+            for (const std::size_t i : indices) V[i] = m[i] / rho[i];
+        },
+        {field::volume},
+        {field::volumeRate}};
+    return s;
+}
+
 const double* VolumeSPH::smoothingWeights(Particles& p) {
     // Before initialise() there is no V yet: h from the masses (see PrescribedDensity.hpp).
     if (!initialised_) return p.scalar(field::mass);
@@ -109,7 +127,8 @@ void VolumeSPH::computeRates(StepContext& ctx) {
     w.x = V;
     w.pi = P; // A_ij = P_i V_i V_j = Y_i V_j (the note's eq. 15, shared)
     if (settings_.normalisedDivergence) {
-        // Read here, not in computeState: effects' prepare() (walls) may have set P and V.
+        // Read here, not in computeState: a boundary may override P and V in its prepare()
+        // (stateContract()).
         const std::size_t all = p.total();
         const double* dsdh = p.scalar(field::kernelSumDh);
         resizeExact(phi_, all);

@@ -27,6 +27,7 @@ public:
     void computeRates(StepContext& ctx) override;
     std::size_t scratchBytes() const override { return heldBytes(divSum_, phi_, pressureFactor_, invH_); }
     std::vector<EvolvedField> evolvedFields() const override;
+    StateContract stateContract() const override;
     std::string statistics() const override;
     std::string individualTimeStepsLimitation() const override { return ""; }
 

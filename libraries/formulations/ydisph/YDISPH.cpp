@@ -56,6 +56,14 @@ std::vector<EvolvedField> YDISPH::evolvedFields() const {
     return {{field::pressureVolume, field::pressureVolumeRate, true}};
 }
 
+// Y = pV is evolved, but it is not the volume: p = Σ Y W is a kernel sum fixed before the effects'
+// prepare() (no boundary override of P and ρ would reach the force), and V = Y / p follows from it.
+StateContract YDISPH::stateContract() const {
+    StateContract s;
+    s.viscosityDensity = settings_.massDensityForViscosity ? field::massDensity : field::density;
+    return s;
+}
+
 const double* YDISPH::smoothingWeights(Particles& p) {
     // Before initialise() there is no Y yet: h from the masses (see PrescribedDensity.hpp).
     if (!initialised_) return p.scalar(field::mass);

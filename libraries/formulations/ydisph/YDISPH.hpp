@@ -34,6 +34,7 @@ public:
                          dySumDh_, ones_);
     }
     std::vector<EvolvedField> evolvedFields() const override;
+    StateContract stateContract() const override;
     void afterUpdate(StepContext& ctx) override;
     std::string statistics() const override;
     // After every step the EOS reconciliation re-solves Y of every particle from a kernel sum

@@ -1,7 +1,6 @@
 #include "physics/artificialViscosity/ArtificialViscosity.hpp"
 
 #include "core/FieldNames.hpp"
-#include "core/FieldNames.hpp"
 #include "sph/PairLoop.hpp"
 
 #include <fmt/format.h>
@@ -39,13 +38,9 @@ std::vector<std::string> ArtificialViscosity::ghostFields() const {
 }
 
 // The pair terms below are standard SPH's (m_j weights, 1/ρ̄_ij), consistent with a mass-sum
-// density: the formulation's MassDensity where it writes one (disph, ydisph, whose own Density
-// is not a mass sum; formulations/common/MassDensity.hpp says why), else its Density.
-namespace {
-const double* viscosityDensity(const Particles& p) {
-    return p.scalar(p.has(field::massDensity) ? field::massDensity : field::density);
-}
-} // namespace
+// density: the one the formulation's contract names (density_), MassDensity where it writes one
+// (disph, ydisph, whose own Density is not a mass sum; formulations/common/MassDensity.hpp says
+// why), else its Density.
 
 // ∇·v and |∇×v| for the Balsara switch and the time-dependent α; then both switches.
 void ArtificialViscosity::prepare(StepContext& ctx) {
@@ -53,7 +48,7 @@ void ArtificialViscosity::prepare(StepContext& ctx) {
     Particles& p = ctx.particles;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
-    const double* rho = viscosityDensity(p);
+    const double* rho = p.scalar(density_);
     const double* c = p.scalar(field::soundSpeed);
     const double* h = p.scalar(field::smoothingLength);
     double* div = p.scalar(field::velocityDivergence);
@@ -104,7 +99,7 @@ void ArtificialViscosity::addRates(StepContext& ctx) {
     Particles& p = ctx.particles;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
-    const double* rho = viscosityDensity(p);
+    const double* rho = p.scalar(density_);
     const double* c = p.scalar(field::soundSpeed);
     const double* B = balsara_ ? p.scalar(field::balsara) : nullptr;
     const double* A = switch_ ? p.scalar(field::viscosityAlpha) : nullptr;

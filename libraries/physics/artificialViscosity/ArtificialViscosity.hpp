@@ -3,6 +3,7 @@
 // flows by the Balsara (1995) switch. Symmetric in i and j, so it conserves momentum and, with its
 // heating term, total energy pair by pair. With `alphaMin` the coefficient is per particle and
 // time-dependent (ViscositySwitch.hpp); `alpha` is then its maximum.
+#include "core/FieldNames.hpp"
 #include "physics/Effect.hpp"
 #include "physics/artificialViscosity/ViscositySwitch.hpp"
 
@@ -15,6 +16,7 @@ public:
     ArtificialViscosity(double alpha, double beta, bool balsara, std::optional<ViscositySwitch> alphaSwitch = {});
     std::string type() const override { return "artificialViscosity"; }
     std::string describe() const override;
+    void bind(const StateContract& formulation) override { density_ = formulation.viscosityDensity; }
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override;
     void prepare(StepContext& ctx) override;
@@ -26,6 +28,8 @@ private:
     double alpha_, beta_;
     bool balsara_;
     std::optional<ViscositySwitch> switch_;
+    // The density of the pair terms (the formulation's contract): a mass sum Σ m W.
+    std::string density_ = field::density;
     std::vector<double> invH_;
 };
 

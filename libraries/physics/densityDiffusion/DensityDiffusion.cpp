@@ -63,8 +63,8 @@ std::string DensityDiffusion::describe() const {
 }
 
 void DensityDiffusion::declareFields(Particles& p) const {
-    // The formulation declared its fields first: an evolved volume is what this effect can act on.
-    if (!p.has(field::volumeRate)) {
+    // An evolved volume (the formulation's contract) is what this effect can act on.
+    if (!volume_) {
         throw where_.error("type", "densityDiffusion needs a formulation that evolves the density (volume: dV/dt "
                                    "= V div v); standardSPH recomputes rho = sum m W from the positions every "
                                    "step, so a density rate would have no effect");
@@ -168,8 +168,8 @@ void DensityDiffusion::addRates(StepContext& ctx) {
     computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* rho = p.scalar(field::density);
     const double* c = p.scalar(field::soundSpeed);
-    const double* V = p.scalar(field::volume);
-    double* dV = p.scalar(field::volumeRate);
+    const double* V = p.scalar(volume_->value);
+    double* dV = p.scalar(volume_->rate);
     const double* G[3] = {nullptr, nullptr, nullptr};
     if (renormalised_) {
         for (int k = 0; k < p.dim(); ++k) G[k] = p.component(gradientField, k);

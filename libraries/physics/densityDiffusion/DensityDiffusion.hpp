@@ -9,9 +9,10 @@
 // renormalised density gradient (L_i = [Σ_j V_j ∇_i W_ij ⊗ (x_j - x_i)]⁻¹), which makes ψ vanish
 // for a linear density field, so a hydrostatic column is left alone. See README.md.
 //
-// D_i is a density rate, so it needs a formulation whose density evolves in time. Standard SPH
-// recomputes ρ = Σ m W from the positions every step (a rate would be discarded); volume SPH
-// evolves V = m/ρ, and there the effect adds dV_i/dt = -(V_i/ρ_i) D_i.
+// D_i is a density rate, so it needs a formulation whose density evolves in time: one whose
+// state contract names an evolved volume V = m/ρ (volume SPH's Volume), to which the effect adds
+// dV_i/dt = -(V_i/ρ_i) D_i. Standard SPH recomputes ρ = Σ m W from the positions every step (a
+// rate would be discarded) and names none.
 //
 // Only pairs of the listed materials take part (default: all). Wall particles must be left out:
 // their density is set by the walls effect from an extrapolated pressure, and their outer layers,
@@ -21,6 +22,7 @@
 #include "core/Dictionary.hpp"
 #include "physics/Effect.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,7 @@ public:
     DensityDiffusion(double delta, bool renormalised, std::vector<std::string> materials, Dictionary where);
     std::string type() const override { return "densityDiffusion"; }
     std::string describe() const override;
+    void bind(const StateContract& formulation) override { volume_ = formulation.evolvedVolume; }
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override;
     void checkMaterials(const Materials& materials) const override {
@@ -52,6 +55,7 @@ private:
     std::vector<std::string> materialNames_; // empty: all
     std::vector<char> active_;               // per material index: takes part
     Dictionary where_;
+    std::optional<EvolvedField> volume_; // the formulation's evolved volume V and dV/dt
     std::vector<double> invH_;
     std::vector<double> support_, volumeOverRho_, takesPart_; // per particle, for the pair loop
 };

@@ -23,9 +23,9 @@ std::string Walls::describe() const {
 
 void Walls::declareFields(Particles& p) const {
     if (!settings_.adami) return;
-    // DISPH and Y-DISPH take their pressure force from kernel sums of U or Y, fixed before this
-    // effect runs; overwriting P and ρ of the wall would not reach their force.
-    if (p.has(field::energyDensity) || p.has(field::pressureVolume)) {
+    // The formulation's contract says whether its force reads the P and ρ this effect sets: DISPH
+    // and Y-DISPH take theirs from kernel sums of U or Y, fixed before this effect runs.
+    if (!override_) {
         throw where_.error("type", "Adami walls need a formulation whose force reads each particle's P and rho "
                                    "(or V): standardSPH or volume; DISPH and Y-DISPH derive P from sums of U or Y "
                                    "(use boundary: dynamic with them)");
@@ -43,13 +43,10 @@ void Walls::resolve(const StepContext& ctx) {
     if (material_ >= 0) return;
     checkMaterials(ctx.materials);
     material_ = ctx.materials.index(settings_.material, where_, "material");
-    const Particles& p = ctx.particles;
     if (!settings_.adami) return; // nothing overwritten: no ghost field to refresh
     ghostFields_ = {field::density, field::pressure, field::soundSpeed};
-    // The formulations' own copies of the state: grad-h factor (standard SPH), volume (volume SPH).
-    for (const char* f : {field::gradHFactor, field::volume}) {
-        if (p.has(f)) ghostFields_.push_back(f);
-    }
+    // The formulation's own fields that follow from them (grad-h factor, volume).
+    ghostFields_.insert(ghostFields_.end(), override_->fields.begin(), override_->fields.end());
 }
 
 void Walls::prepare(StepContext& ctx) {
@@ -63,13 +60,10 @@ void Walls::prepare(StepContext& ctx) {
     }
     if (!settings_.adami) return;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
-    const double* m = p.scalar(field::mass);
     const double* u = p.scalar(field::internalEnergy);
     double* rho = p.scalar(field::density);
     double* P = p.scalar(field::pressure);
     double* c = p.scalar(field::soundSpeed);
-    double* f = p.has(field::gradHFactor) ? p.scalar(field::gradHFactor) : nullptr;
-    double* V = p.has(field::volume) ? p.scalar(field::volume) : nullptr;
     const EquationOfState& eos = ctx.materials.eos(material_);
     const int wall = material_;
     const std::array<double, 3> g = settings_.g;
@@ -105,23 +99,24 @@ void Walls::prepare(StepContext& ctx) {
                 P[i] = Pw;
                 rho[i] = eos.densityFromPressure(Pw, u[i]);
                 c[i] = eos.soundSpeed(rho[i], u[i]);
-                // Adami's wall has no h-dependence of its own: no grad-h correction on its pressure.
-                if (f) f[i] = 1.0;
-                if (V) V[i] = m[i] / rho[i];
             }
         }
     });
+    // The formulation's own fields that follow from ρ and P (its contract): e.g. grad-h factor 1,
+    // Adami's wall having no h-dependence of its own; V = m / ρ.
+    override_->complete(p, walls_);
 }
 
 void Walls::constrainRates(StepContext& ctx) {
     Particles& p = ctx.particles;
     const int D = p.dim();
     double* du = p.scalar(field::energyRate);
-    // Rates of the formulations' evolved volumes: an Adami wall's volume follows its pressure
-    // instead; a dynamic boundary particle's evolves like the fluid's.
+    // Rates of the variables the override replaces (the contract's heldRates, e.g. VolumeRate): an
+    // Adami wall's volume follows its pressure instead; a dynamic boundary particle's evolves like
+    // the fluid's.
     std::vector<double*> rates;
-    for (const char* r : {field::volumeRate, field::pressureVolumeRate}) {
-        if (settings_.adami && p.has(r)) rates.push_back(p.scalar(r));
+    if (settings_.adami) {
+        for (const std::string& r : override_->heldRates) rates.push_back(p.scalar(r));
     }
     for (std::size_t i : walls_) {
         for (int k = 0; k < D; ++k) {

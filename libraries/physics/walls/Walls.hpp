@@ -18,6 +18,7 @@
 #include "physics/Effect.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ public:
     Walls(const WallSettings& s, Dictionary where);
     std::string type() const override { return "walls"; }
     std::string describe() const override;
+    void bind(const StateContract& formulation) override { override_ = formulation.boundaryOverride; }
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override { return ghostFields_; }
     void checkMaterials(const Materials& materials) const override;
@@ -50,6 +52,9 @@ private:
     WallSettings settings_;
     Dictionary where_; // the entry in constant/physics, for errors found once materials are known
     int material_ = -1;
+    // How the formulation lets a boundary set P and ρ (what else to set, which rates to hold);
+    // none: Adami walls are refused.
+    std::optional<BoundaryStateOverride> override_;
     std::vector<std::string> ghostFields_;
     std::vector<std::size_t> walls_; // indices of the real wall particles in this step's order
     std::vector<double> invH_;
