@@ -42,10 +42,13 @@ void expectContractNamesDeclaredFields(const Formulation& f) {
         EXPECT_TRUE(p.has(s.evolvedVolume->rate)) << f.name();
     }
     if (s.boundaryOverride) {
+        EXPECT_TRUE(static_cast<bool>(s.boundaryOverride->complete)) << f.name() << ": nothing completes the state";
         for (const auto& name : s.boundaryOverride->fields) EXPECT_TRUE(p.has(name)) << f.name() << ": " << name;
         std::vector<std::string> rates;
         for (const auto& e : f.evolvedFields()) rates.push_back(e.rate);
-        for (const auto& name : s.boundaryOverride->heldRates) EXPECT_TRUE(contains(rates, name)) << f.name() << ": " << name;
+        for (const auto& name : s.boundaryOverride->heldRates) {
+            EXPECT_TRUE(contains(rates, name)) << f.name() << ": " << name;
+        }
     }
 }
 
@@ -127,6 +130,14 @@ TEST(StateContract, DisphAndYDisphAllowNoBoundaryOverrideAndEvolveNoVolume) {
         expectContractNamesDeclaredFields(*withMass);
     }
     EXPECT_FALSE(formulation("{type: ydisph}")->evolvedFields().empty()); // it does evolve Y
+}
+
+TEST(StateContract, EveryRegisteredFormulationNamesOnlyFieldsItDeclares) {
+    // Built-in and test formulations alike, with their default parameters.
+    for (const auto& name : formulationRegistry().names()) {
+        SCOPED_TRACE(name);
+        expectContractNamesDeclaredFields(*formulation("{type: " + name + "}"));
+    }
 }
 
 TEST(StateContract, EffectsRefuseWhatTheContractRulesOut) {
