@@ -173,7 +173,12 @@ void Pipeline::checkIndividualTimeSteps() const {
 
 void Pipeline::declareFields(Particles& p) {
     formulation_->declareFields(p);
-    for (const auto& e : effects_) e->declareFields(p);
+    // Effects learn what the formulation promises about its state before they declare theirs.
+    const StateContract contract = formulation_->stateContract();
+    for (const auto& e : effects_) {
+        e->bind(contract);
+        e->declareFields(p);
+    }
     evolved_ = formulation_->evolvedFields();
     integrator_->declareFields(p, evolved_);
 }

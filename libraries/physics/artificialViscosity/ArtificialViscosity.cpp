@@ -38,13 +38,9 @@ std::vector<std::string> ArtificialViscosity::ghostFields() const {
 }
 
 // The pair terms below are standard SPH's (m_j weights, 1/ρ̄_ij), consistent with a mass-sum
-// density: the formulation's MassDensity where it writes one (disph, ydisph, whose own Density
-// is not a mass sum; formulations/common/MassDensity.hpp says why), else its Density.
-namespace {
-const double* viscosityDensity(const Particles& p) {
-    return p.scalar(p.has(field::massDensity) ? field::massDensity : field::density);
-}
-} // namespace
+// density: the one the formulation's contract names (density_), MassDensity where it writes one
+// (disph, ydisph, whose own Density is not a mass sum; formulations/common/MassDensity.hpp says
+// why), else its Density.
 
 // ∇·v and |∇×v| for the Balsara switch and the time-dependent α; then both switches; then the
 // pair term for the formulation's force loop, when it evaluates it.
@@ -57,7 +53,7 @@ void ArtificialViscosity::prepare(StepContext& ctx) {
     t.beta = beta_;
     t.alphaOf = switch_ ? p.scalar(field::viscosityAlpha) : nullptr;
     t.balsara = balsara_ ? p.scalar(field::balsara) : nullptr;
-    t.density = viscosityDensity(p);
+    t.density = p.scalar(density_);
     ctx.pairTerms->viscosity = t;
 }
 
@@ -66,7 +62,7 @@ void ArtificialViscosity::computeSwitches(StepContext& ctx) {
     Particles& p = ctx.particles;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
-    const double* rho = viscosityDensity(p);
+    const double* rho = p.scalar(density_);
     const double* c = p.scalar(field::soundSpeed);
     const double* h = p.scalar(field::smoothingLength);
     double* div = p.scalar(field::velocityDivergence);
@@ -118,7 +114,7 @@ void ArtificialViscosity::addRates(StepContext& ctx) {
     Particles& p = ctx.particles;
     computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* m = p.scalar(field::mass);
-    const double* rho = viscosityDensity(p);
+    const double* rho = p.scalar(density_);
     const double* c = p.scalar(field::soundSpeed);
     const double* B = balsara_ ? p.scalar(field::balsara) : nullptr;
     const double* A = switch_ ? p.scalar(field::viscosityAlpha) : nullptr;
