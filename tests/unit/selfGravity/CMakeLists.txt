@@ -1,0 +1,4 @@
+find_package(OpenMP REQUIRED)
+shizuku_test(test_selfGravity
+  SOURCES SofteningTest.cpp TreeAccuracyTest.cpp SelfGravityEffectTest.cpp
+  LIBS Shizuku::physics OpenMP::OpenMP_CXX)
