@@ -86,3 +86,9 @@ set_tests_properties(cli_dictionary_help_and_validate PROPERTIES LABELS case PAS
 add_test(NAME sphSolve_threads_option
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_threads.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tutorial-runs/threads)
 set_tests_properties(sphSolve_threads_option PROPERTIES LABELS "case" PASS_REGULAR_EXPRESSION "threads ok")
+
+# selfGravity: a cold self-gravitating ball collapses with its total energy conserved (the final
+# report's), with global and individual time steps; a periodic domain is refused.
+add_test(NAME selfGravity_collapse_conserves_energy
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_selfGravity.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tutorial-runs/selfGravity)
+set_tests_properties(selfGravity_collapse_conserves_energy PROPERTIES LABELS case PASS_REGULAR_EXPRESSION "selfGravity ok")
