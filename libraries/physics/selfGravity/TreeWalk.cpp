@@ -52,15 +52,20 @@ inline void addMultipole(const TreeCell& c, double dx, double dy, double dz, dou
 }
 
 // Runs walk(i, acc) for every target and adds its sums (times G) to the outputs; returns the mean counts.
+// All the tree's particles are visited in tree order, so consecutive targets are neighbours and
+// walk nearly the same cells (from cache: 4x faster at N = 10^6 than the order of a random set);
+// a list (the active particles, in the caller's order, which the neighbour search keeps spatially
+// sorted) in its own order. Each target's sums do not depend on the order.
 template <class Walk>
-WalkCounts forEachTarget(const GravityTargets& t, double G, double* ax, double* ay, double* az, double* phi,
-                         Walk walk) {
+WalkCounts forEachTarget(const Octree& tree, const GravityTargets& t, double G, double* ax, double* ay, double* az,
+                         double* phi, Walk walk) {
     const std::size_t n = t.list ? t.list->size() : t.count;
+    const std::uint32_t* order = !t.list && t.count == tree.size() ? tree.index().data() : nullptr;
     double cells = 0, particles = 0;
     // Dynamic: targets in dense regions open many more cells than those outside.
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : cells, particles)
     for (std::size_t a = 0; a < n; ++a) {
-        const std::size_t i = t.list ? (*t.list)[a] : a;
+        const std::size_t i = t.list ? (*t.list)[a] : order ? order[a] : a;
         Accumulator acc;
         walk(i, acc);
         if (ax) ax[i] += G * acc.ax;
@@ -81,7 +86,7 @@ WalkCounts treeGravity(const Octree& tree, const SoftenedGravity& soft, double t
     const std::vector<TreeCell>& cells = tree.cells();
     const auto nCells = static_cast<std::uint32_t>(cells.size());
     const double theta2 = theta * theta;
-    return forEachTarget(t, G, ax, ay, az, phi, [&](std::size_t i, Accumulator& acc) {
+    return forEachTarget(tree, t, G, ax, ay, az, phi, [&](std::size_t i, Accumulator& acc) {
         const double x = t.x[i], y = t.y[i], z = t.z[i], h = t.support[i];
         std::uint32_t c = 0;
         while (c < nCells) {
@@ -107,7 +112,7 @@ WalkCounts treeGravity(const Octree& tree, const SoftenedGravity& soft, double t
 void directGravity(const Octree& tree, const SoftenedGravity& soft, double G, const GravityTargets& t, double* ax,
                    double* ay, double* az, double* phi) {
     const auto all = static_cast<std::uint32_t>(tree.size());
-    forEachTarget(t, G, ax, ay, az, phi, [&](std::size_t i, Accumulator& acc) {
+    forEachTarget(tree, t, G, ax, ay, az, phi, [&](std::size_t i, Accumulator& acc) {
         addParticles(tree, soft, 0, all, t.x[i], t.y[i], t.z[i], t.support[i], i, acc);
     });
 }
