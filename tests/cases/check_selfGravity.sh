@@ -3,7 +3,8 @@
 # (G = M = R = 1, u = 0.05, gamma 5/3, standard SPH with viscosity) collapses for 0.9 of its
 # free-fall time (t_ff = 1.11); the run's final report must show the total energy (kinetic +
 # thermal + the tree's potential 1/2 sum m phi) conserved within the stated bounds, with global
-# and individual time steps. A periodic domain is refused with the reason.
+# and individual time steps, softening from h or fixed. A periodic domain is refused with the
+# reason.
 #   check_selfGravity.sh BIN_DIR WORK_DIR
 set -uo pipefail
 bin=$1 work=$2
@@ -55,18 +56,24 @@ run() {
     awk -v c="$change" -v b="$bound" 'BEGIN { if (c < 0) c = -c; exit !(c + 0 < b + 0) }'
 }
 
-# Fixed softening: the forces are the gradient of the potential, energy is conserved to the
-# integrator's accuracy (measured 4.4e-4 global, 5.7e-4 individual time steps).
-physics ", epsilon: 0.3"
-run "fixed epsilon, global steps" 2e-3
-sed -i 's/cfl: 0.3}/cfl: 0.3, individualTimeSteps: {}}/' "$ball/system/sphSchemes"
-run "fixed epsilon, individual steps" 2e-3
-sed -i 's/, individualTimeSteps: {}}/}/' "$ball/system/sphSchemes"
-# Softening from h: the potential depends on h, which shrinks in the collapse, and the forces
-# lack the dphi/dh terms (README, limitations): a measured drift of 4.8e-3 by t = 0.8.
-physics ""
-sed -i 's/endTime: 1.0/endTime: 0.8/' "$ball/system/controlDict"
-run "kernel softening" 1e-2
+# Softening from h with its dphi/dh terms (the default), and a fixed softening: the forces are
+# the gradient of the potential, so energy is conserved to the integrator's accuracy (measured
+# 5.0e-4 and 4.4e-4 with global steps, 6.6e-4 and 5.7e-4 with individual ones).
+for softening in "from h|" "fixed epsilon 0.3|, epsilon: 0.3"; do
+  physics "${softening#*|}"
+  run "softening ${softening%|*}, global steps" 2e-3
+  sed -i 's/cfl: 0.3}/cfl: 0.3, individualTimeSteps: {}}/' "$ball/system/sphSchemes"
+  run "softening ${softening%|*}, individual steps" 2e-3
+  sed -i 's/, individualTimeSteps: {}}/}/' "$ball/system/sphSchemes"
+done
+# Without the h terms the potential changes with h (which shrinks in the collapse) and no force
+# accounts for it: the energy drifts (measured -1.19e-2), which the h terms remove.
+physics ", hTerms: false"
+log=$(OMP_NUM_THREADS=1 "$bin/sphSolve" -case "$ball" 2>&1)
+change=$(grep '^Conservation:' <<<"$log" | sed -E 's/.*relative change ([-0-9.e+]+)\).*/\1/')
+echo "softening from h without its h terms: relative energy change $change"
+check "without the h terms the energy drifts by more than 5e-3 (the terms matter)" \
+  awk -v c="$change" 'BEGIN { if (c < 0) c = -c; exit !(c + 0 > 5e-3) }'
 
 # A periodic domain is refused with the reason, by -validate as by the run.
 sed -i 's/periodic: \[false, false, false\]/periodic: [true, false, true]/' "$ball/system/sphSchemes"

@@ -1,6 +1,7 @@
 #include "physics/selfGravity/SelfGravity.hpp"
 
 #include "core/FieldNames.hpp"
+#include "physics/selfGravity/AdaptiveSoftening.hpp"
 #include "physics/selfGravity/TreeWalk.hpp"
 
 #include <fmt/format.h>
@@ -15,7 +16,10 @@ std::string SelfGravity::describe() const {
     return fmt::format("selfGravity (Barnes-Hut octree, monopole + quadrupole, theta = {:g}, G = {:g}, softening: {})",
                        settings_.theta, settings_.G,
                        settings_.epsilon > 0 ? fmt::format("the kernel's over a fixed support {:g}", settings_.epsilon)
-                                             : std::string("the kernel's over each particle's support H = gamma h"));
+                       : settings_.hTerms    ? std::string("the kernel's over each particle's support H = gamma h, "
+                                                           "with its dphi/dh terms")
+                                             : std::string("the kernel's over each particle's support H = gamma h, "
+                                                           "pair forces only"));
 }
 
 std::string SelfGravity::domainCaveat(const Domain& domain) const {
@@ -55,6 +59,10 @@ void SelfGravity::addRates(StepContext& ctx) {
                            p.component(field::position, 2), support_.data(), p.size(), ctx.active};
     treeGravity(tree_, *softening_, settings_.theta, settings_.G, targets, p.component(field::acceleration, 0),
                 p.component(field::acceleration, 1), p.component(field::acceleration, 2), nullptr);
+    if (settings_.epsilon == 0 && settings_.hTerms) {
+        softeningCoefficients(ctx, *softening_, softeningCoefficients_);
+        addSofteningTerms(ctx, softeningCoefficients_, settings_.G);
+    }
 }
 
 double SelfGravity::potentialEnergy(const Particles& p) const {
@@ -90,7 +98,10 @@ SHIZUKU_REGISTER(effectRegistry(),
                       "fixed softening support (the same kernel-shaped softening, radius epsilon, for every "
                       "particle); 0: each particle's own kernel support H = gamma h",
                       "m")
-          .atLeast(0)},
+          .atLeast(0),
+      ParamSpec::flag("hTerms", true,
+                      "with the softening from h (epsilon 0): add the terms of the softened potential's change with h "
+                      "(Price & Monaghan 2007) that make the forces conservative; false: the pair forces alone")},
      [](const Params& p, int dim) -> std::unique_ptr<Effect> {
          if (dim != 3) {
              throw p.error("type", fmt::format("selfGravity is 3D only (the case is {}D): gravity in 1D and 2D is not "
@@ -101,6 +112,10 @@ SHIZUKU_REGISTER(effectRegistry(),
          s.G = p.real("G");
          s.theta = p.real("theta");
          s.epsilon = p.real("epsilon");
+         s.hTerms = p.flag("hTerms");
+         if (s.epsilon > 0 && p.given("hTerms")) {
+             throw p.error("hTerms", "a fixed softening (epsilon > 0) does not change with h: it has no h terms");
+         }
          return std::make_unique<SelfGravity>(s, p.dict());
      }});
 

@@ -15,6 +15,7 @@ struct SelfGravitySettings {
     double G = 1;        // gravitational constant, in the case's units
     double theta = 0.5;  // opening angle of the geometric criterion
     double epsilon = 0;  // > 0: fixed softening support for every particle; 0: H = γ h (the kernel's)
+    bool hTerms = true;  // with H = γ h: the ∂φ/∂h terms that make the forces conservative
 };
 
 class SelfGravity final : public Effect {
@@ -46,6 +47,7 @@ private:
     double supportRatio_ = 0;
     Octree tree_;
     std::vector<double> support_;
+    std::vector<double> softeningCoefficients_; // A_i of AdaptiveSoftening.hpp
 };
 
 } // namespace shizuku::gravity

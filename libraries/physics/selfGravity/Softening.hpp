@@ -39,6 +39,16 @@ public:
         g = f * invH * invH * invH;
         p = fp * invH;
     }
+    // ∂p/∂H at fixed r: -(P - q² F)/H² inside the support, 0 beyond (the h-dependence of the
+    // softened potential, for the correction terms of AdaptiveSoftening.hpp).
+    double potentialDH(double r2, double H) const {
+        if (r2 >= H * H) return 0.0;
+        const double invH = 1.0 / H;
+        const double q = std::sqrt(r2) * invH;
+        double f, fp;
+        interpolate(q, f, fp);
+        return -(fp - q * q * f) * invH * invH;
+    }
     // The tabulated F(q) and P(q), q in [0, 1] (for tests and the README).
     double forceShape(double q) const { double f, p; interpolate(q, f, p); return f; }
     double potentialShape(double q) const { double f, p; interpolate(q, f, p); return p; }

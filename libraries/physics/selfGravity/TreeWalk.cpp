@@ -25,8 +25,18 @@ inline void addParticles(const Octree& tree, const SoftenedGravity& soft, std::u
         if (index[k] == self) continue;
         const double dx = x - px[k], dy = y - py[k], dz = z - pz[k];
         const double r2 = dx * dx + dy * dy + dz * dz;
+        // The mean of the two softened interactions: symmetric, and the gradient of the pair
+        // potential -G m_i m_j (p(r, H_i) + p(r, H_j)) / 2, so that with the h terms of
+        // AdaptiveSoftening.hpp the forces are conservative.
+        const double wider = std::max(h, ph[k]);
         double g, p;
-        soft.evaluate(r2, std::max(h, ph[k]), g, p);
+        soft.evaluate(r2, wider, g, p); // Newtonian when beyond both supports
+        if (r2 < wider * wider) {
+            double g2, p2;
+            soft.evaluate(r2, std::min(h, ph[k]), g2, p2);
+            g = 0.5 * (g + g2);
+            p = 0.5 * (p + p2);
+        }
         acc.ax -= pm[k] * g * dx;
         acc.ay -= pm[k] * g * dy;
         acc.az -= pm[k] * g * dz;

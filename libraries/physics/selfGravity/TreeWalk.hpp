@@ -6,7 +6,8 @@
 // mass, (1) it is small: size < θ r (the geometric criterion), and (2) no particle of it is within
 // softening range: r - radius > max(H_target, maxSupport of the cell), so every pair it stands for
 // is Newtonian. Otherwise it is opened; a leaf is summed particle by particle with the softened
-// interaction of Softening.hpp at H_ij = max(H_i, H_j). θ → 0 is the direct sum.
+// interaction of Softening.hpp, the mean of those
+// at H_i and at H_j (Price & Monaghan 2007). θ → 0 is the direct sum.
 //
 // Each target accumulates only into itself, in the tree's fixed order: the results do not depend
 // on the number of threads.

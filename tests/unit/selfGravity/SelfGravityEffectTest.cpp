@@ -7,6 +7,9 @@
 #include "core/FieldNames.hpp"
 #include "physics/Effect.hpp"
 
+#include "neighbours/NeighbourSearch.hpp"
+#include "neighbours/SmoothingLength.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -47,6 +50,9 @@ TEST(SelfGravityEffect, RefusesOtherDimensionsAndThetaOutOfRange) {
     EXPECT_NE(theta.find("theta"), std::string::npos) << theta;
     const std::string negativeG = inputErrorOf([] { makeEffect("type: selfGravity\nG: -1\n"); });
     EXPECT_NE(negativeG.find("'G'"), std::string::npos) << negativeG;
+    const std::string fixedTerms = inputErrorOf([] { makeEffect("type: selfGravity\nepsilon: 0.1\nhTerms: true\n"); });
+    EXPECT_NE(fixedTerms.find("'hTerms'"), std::string::npos) << fixedTerms;
+    EXPECT_NE(fixedTerms.find("no h terms"), std::string::npos) << fixedTerms;
 }
 
 // A body as the effect sees it: particles with Position, Mass, SmoothingLength and Acceleration.
@@ -55,6 +61,9 @@ Particles particlesOf(const Body& b, double supportRatio) {
     p.addScalar(field::mass);
     p.addScalar(field::smoothingLength);
     p.addVector(field::acceleration);
+    p.addVector(field::velocity);
+    p.addScalar(field::kernelSum);
+    p.addScalar(field::kernelSumDh);
     p.resize(b.size());
     for (std::size_t i = 0; i < b.size(); ++i) {
         p.component(field::position, 0)[i] = b.x[i];
@@ -62,6 +71,7 @@ Particles particlesOf(const Body& b, double supportRatio) {
         p.component(field::position, 2)[i] = b.z[i];
         p.scalar(field::mass)[i] = b.m[i];
         p.scalar(field::smoothingLength)[i] = b.H[i] / supportRatio;
+        p.ids()[i] = static_cast<std::int64_t>(i);
     }
     return p;
 }
@@ -79,7 +89,8 @@ TEST(SelfGravityEffect, AddsTreeForcesToTheActiveParticlesAndReportsTheirPotenti
     ctx.active = &active;
     // Every particle starts with an acceleration of 1 along x: the effect adds to it.
     for (std::size_t i = 0; i < b.size(); ++i) p.component(field::acceleration, 0)[i] = 1.0;
-    auto effect = makeEffect("type: selfGravity\nG: 3\ntheta: 0.3\n");
+    // The pair forces only (the h terms need the step's neighbour list: the test below).
+    auto effect = makeEffect("type: selfGravity\nG: 3\ntheta: 0.3\nhTerms: false\n");
     EXPECT_EQ(effect->individualTimeStepsLimitation(), "");
     effect->addRates(ctx);
 
@@ -100,6 +111,72 @@ TEST(SelfGravityEffect, AddsTreeForcesToTheActiveParticlesAndReportsTheirPotenti
     for (std::size_t i = 0; i < b.size(); ++i) direct += 0.5 * G * b.m[i] * ref.phi[i];
     EXPECT_NEAR(effect->potentialEnergy(p) / direct, 1.0, 1e-4);
     EXPECT_LT(direct, 0);
+}
+
+// With the softening from h, the force must be minus the gradient of the potential energy with
+// h following the particles (h = 1.2 (m/ρ)^(1/3), ρ = Σ m W, solved afresh at each position):
+// the pair forces alone miss the potential's change with h; the h terms supply it. Checked by
+// central differences of ½ Σ m φ (θ = 0: the direct sum) for a few particles of a uniform sphere.
+struct Evaluation {
+    std::vector<double> ax;  // per id
+    double potential = 0;
+};
+
+Evaluation evaluate(const Body& b, const std::string& entry) {
+    const Kernel kernel(KernelShape::CubicSpline);
+    const double gamma = kernel.supportRatio(3);
+    Particles p = particlesOf(b, gamma);
+    Domain domain;
+    domain.dim = 3;
+    domain.min = {-3, -3, -3};
+    domain.max = {3, 3, 3};
+    NeighbourSearch search;
+    search.prepare(p, domain, 2.5 * *std::max_element(b.H.begin(), b.H.end()));
+    SmoothingLengthSettings settings;
+    settings.tolerance = 1e-14;
+    const SmoothingLengthReport report =
+        solveSmoothingLength(p, search, kernel, p.scalar(field::mass), settings, p.scalar(field::smoothingLength),
+                             p.scalar(field::kernelSum), p.scalar(field::kernelSumDh));
+    EXPECT_FALSE(report.needLargerRadius);
+    EXPECT_EQ(report.unconverged, 0u);
+    Materials materials;
+    StepContext ctx{p, search.candidates(), kernel, materials};
+    auto effect = makeEffect(entry);
+    effect->addRates(ctx);
+    Evaluation e;
+    e.ax.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) e.ax[p.ids()[i]] = p.component(field::acceleration, 0)[i];
+    e.potential = effect->potentialEnergy(p);
+    return e;
+}
+
+TEST(SelfGravityEffect, AdaptiveSofteningForcesAreTheGradientOfThePotentialEnergy) {
+    const Body body = uniformSphere(400, 1.0, 50, 7);
+    const std::string withTerms = "type: selfGravity\ntheta: 0\n", without = "type: selfGravity\ntheta: 0\nhTerms: false\n";
+    const Evaluation at = evaluate(body, withTerms), atWithout = evaluate(body, without);
+    const double delta = 1e-5;
+    double worstWith = 0, worstWithout = 0;
+    for (std::size_t k : {0, 1, 2, 3, 4}) {
+        Body plus = body, minus = body;
+        plus.x[k] += delta;
+        minus.x[k] -= delta;
+        const double gradient = (evaluate(plus, withTerms).potential - evaluate(minus, withTerms).potential) / (2 * delta);
+        const double expected = -gradient / body.m[k]; // a = -∇V / m
+        const double scale = std::abs(expected);
+        worstWith = std::max(worstWith, std::abs(at.ax[k] - expected) / scale);
+        worstWithout = std::max(worstWithout, std::abs(atWithout.ax[k] - expected) / scale);
+    }
+    std::printf("a_x against -dV/dx / m: worst relative difference %.2e with the h terms, %.2e without\n", worstWith,
+                worstWithout);
+    EXPECT_LT(worstWith, 1e-5);
+    // The h terms act pair by pair, equal and opposite: momentum stays exact at θ = 0.
+    double momentum = 0, scale = 0;
+    for (std::size_t i = 0; i < body.size(); ++i) {
+        momentum += body.m[i] * at.ax[i];
+        scale += body.m[i] * std::abs(at.ax[i]);
+    }
+    EXPECT_LT(std::abs(momentum) / scale, 1e-13);
+    EXPECT_GT(worstWithout, 10 * worstWith); // the terms are what closes the gap
 }
 
 } // namespace

@@ -71,8 +71,8 @@ TEST(SelfGravitySoftening, EveryKernelIsNewtonianBeyondItsSupportAndContinuousAt
     }
 }
 
-// Two particles through the tree: the pair uses H = max(H_1, H_2), forces are equal and opposite,
-// and they are the analytic softened force inside, Newton's outside.
+// Two particles through the tree: the pair takes the mean of the softened interactions at H_1
+// and H_2 (Price & Monaghan 2007), forces are equal and opposite, and Newtonian beyond both.
 TEST(SelfGravitySoftening, TwoParticlesFeelTheSymmetrisedSoftenedForce) {
     const SoftenedGravity soft(KernelShape::CubicSpline);
     const double G = 2.5, H1 = 0.4, H2 = 1.0;
@@ -86,14 +86,19 @@ TEST(SelfGravitySoftening, TwoParticlesFeelTheSymmetrisedSoftenedForce) {
         const Octree tree = b.tree();
         Field3 f(2);
         treeGravity(tree, soft, 0.5, G, b.targets(), f.ax.data(), f.ay.data(), f.az.data(), f.phi.data());
-        const double unit = G * priceMonaghanForce(r, std::max(H1, H2) / 2); // per unit mass of the other
+        // Per unit mass of the other particle; the closed forms use h = H/2.
+        const double unit = G * 0.5 * (priceMonaghanForce(r, H1 / 2) + priceMonaghanForce(r, H2 / 2));
+        const double potential = G * 0.5 * (priceMonaghanPotential(r, H1 / 2) + priceMonaghanPotential(r, H2 / 2));
         EXPECT_NEAR(f.ax[0], 3.0 * unit, 1e-10 * unit) << "r = " << r;
         EXPECT_NEAR(f.ax[1], -2.0 * unit, 1e-10 * unit) << "r = " << r;
         EXPECT_NEAR(2.0 * f.ax[0] + 3.0 * f.ax[1], 0.0, 1e-14 * unit);
         EXPECT_EQ(f.ay[0], 0.0);
-        EXPECT_NEAR(f.phi[0], G * 3.0 * priceMonaghanPotential(r, std::max(H1, H2) / 2), 1e-10 * G * 3.0 / r);
+        EXPECT_NEAR(f.phi[0], 3.0 * potential, 1e-10 * std::abs(potential));
+        EXPECT_NEAR(f.phi[1], 2.0 * potential, 1e-10 * std::abs(potential));
         if (r >= std::max(H1, H2)) {
             EXPECT_NEAR(f.ax[0], G * 3.0 / (r * r), 1e-14 * G * 3.0 / (r * r));
+        } else {
+            EXPECT_LT(f.ax[0], G * 3.0 / (r * r)); // softened: weaker than Newton's
         }
     }
 }

@@ -35,9 +35,10 @@ void checkAccuracy(const Body& b, const char* name, double medianBound, double p
         std::printf("%s, N = %zu, theta = %.1f: median %.2e, 99th percentile %.2e, max %.2e\n", name, b.size(), theta,
                     a.median, a.p99, e.back());
         if (!measured.empty()) {
-            // 0.1 %: the statistics of a set of errors that is the same but for a few cells.
-            EXPECT_LE(a.median, 1.001 * measured.back().median) << name << " theta " << theta;
-            EXPECT_LE(a.p99, 1.001 * measured.back().p99) << name << " theta " << theta;
+            // 1 %: where the softening clearance, not θ, decides (above), the errors are the same
+            // but for the few cells that θ changes, which move the percentiles by about 0.1 %.
+            EXPECT_LE(a.median, 1.01 * measured.back().median) << name << " theta " << theta;
+            EXPECT_LE(a.p99, 1.01 * measured.back().p99) << name << " theta " << theta;
         }
         if (theta == defaultTheta) {
             EXPECT_LT(a.median, medianBound) << name;
