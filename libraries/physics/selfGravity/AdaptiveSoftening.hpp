@@ -8,8 +8,8 @@
 //   ∂h_i/∂ρ_i = -h_i / (3 ρ_i),    Ω_i = 1 + (h_i / (3 ρ_i)) ∂ρ_i/∂h_i,
 // a pair pass over the step's neighbour list (only pairs within support contribute). It
 // conserves momentum pair by pair. ρ here is the mass density Σ m W at the particle's h, computed
-// in the same pass: exact where h follows it (standardSPH); the DISPH and Y-DISPH variants solve h
-// on other weights (U, Y), where these terms are the mass-density approximation of theirs.
+// in the same pass: exact where h follows it (standardSPH); DISPH, Y-DISPH and volume SPH solve
+// h on other weights (U, Y, V), where these terms are the mass-density approximation of theirs.
 #include "physics/selfGravity/Softening.hpp"
 #include "sph/StepContext.hpp"
 
