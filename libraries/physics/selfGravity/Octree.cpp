@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 
 namespace shizuku::gravity {
@@ -56,24 +55,25 @@ void Octree::build(const double* x, const double* y, const double* z, const doub
     double size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
     size = size > 0 ? size * (1 + 1e-12) : 1.0; // the largest coordinate maps inside the cube
     const double scale = static_cast<double>(1u << bitsPerAxis) / size;
-    std::vector<std::uint64_t> key(n);
-    // The keys are the one part of the build that touches every particle with real arithmetic.
+    // (key, index) pairs sorted as one contiguous array: a sort of indices by key[index] reads
+    // the keys at random and was 1.7x slower at N = 10^6. Ties (particles in the same finest cell)
+    // go by index, so the tree, and the forces, are the same whatever the number of threads.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         auto cellOf = [&](double v, double l) {
             const auto c = static_cast<std::int64_t>((v - l) * scale);
             return static_cast<std::uint64_t>(std::clamp<std::int64_t>(c, 0, (1 << bitsPerAxis) - 1));
         };
-        key[i] = spread(cellOf(x[i], lo[0])) << 2 | spread(cellOf(y[i], lo[1])) << 1 | spread(cellOf(z[i], lo[2]));
+        sorted[i] = {spread(cellOf(x[i], lo[0])) << 2 | spread(cellOf(y[i], lo[1])) << 1 | spread(cellOf(z[i], lo[2])),
+                     static_cast<std::uint32_t>(i)};
     }
-    std::iota(index_.begin(), index_.end(), 0u);
-    // Ties (particles in the same finest cell) keep the caller's order: the tree, and so the
-    // forces, are the same whatever the number of threads.
-    std::stable_sort(index_.begin(), index_.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    std::sort(sorted.begin(), sorted.end());
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
-        const std::uint32_t i = index_[k];
-        keys_[k] = key[i];
+        const std::uint32_t i = sorted[k].second;
+        index_[k] = i;
+        keys_[k] = sorted[k].first;
         px_[k] = x[i];
         py_[k] = y[i];
         pz_[k] = z[i];

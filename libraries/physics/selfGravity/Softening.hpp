@@ -11,7 +11,8 @@
 // F and P are tabulated once per kernel shape on 768 intervals of q (the breakpoints 1/3, 1/2 and
 // 2/3 of the splines are nodes), integrated with 8-point Gauss–Legendre per interval (exact for
 // these piecewise polynomials), and interpolated with cubic Hermite polynomials using the exact
-// derivatives P' = -q F and F' = (4π C f - 3F)/q: the interpolation error is below 1e-12.
+// derivatives P' = -q F and F' = (4π C f - 3F)/q: the cubic spline's matches its closed form to
+// about 4e-12 relative (tests/unit/selfGravity/SofteningTest.cpp).
 #include "kernels/Kernel.hpp"
 
 #include <cmath>

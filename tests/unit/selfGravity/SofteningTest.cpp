@@ -35,8 +35,8 @@ TEST(SelfGravitySoftening, CubicSplineMatchesTheClosedForm) {
         double g, p;
         soft.evaluate(r * r, H, g, p);
         const double force = g * r; // |a| / (G m) = g r
-        EXPECT_NEAR(force, priceMonaghanForce(r, h), 1e-10 * priceMonaghanForce(r, h)) << "r/H = " << r / H;
-        EXPECT_NEAR(-p, priceMonaghanPotential(r, h), 1e-10 * std::abs(priceMonaghanPotential(r, h)))
+        EXPECT_NEAR(force, priceMonaghanForce(r, h), 1e-11 * priceMonaghanForce(r, h)) << "r/H = " << r / H;
+        EXPECT_NEAR(-p, priceMonaghanPotential(r, h), 1e-11 * std::abs(priceMonaghanPotential(r, h)))
             << "r/H = " << r / H;
     }
     // At r = 0: no force, the finite central potential -7/(5h).
