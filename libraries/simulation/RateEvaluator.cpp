@@ -18,6 +18,7 @@ double RateEvaluator::supportRatio() const { return pipeline_.kernel().supportRa
 StepContext RateEvaluator::context(bool partial, bool startup) {
     StepContext ctx{particles_, pairs_, pipeline_.kernel(), pipeline_.materials(), time_, partial ? &active_ : nullptr};
     ctx.startup = startup;
+    ctx.frame = &frame_;
     return ctx;
 }
 
@@ -127,6 +128,7 @@ void RateEvaluator::solveSmoothingLengths(bool partial, bool startup) {
         fresh = true;
     }
     particles_.updateGhosts({field::smoothingLength, field::kernelSum, field::kernelSumDh});
+    frame_.update(particles_, pipeline_.kernel()); // ghosts included: after their h is updated
     pairCount_ += r.neighbours;
     hSolved_ += partial ? solved_.size() : n;
 }

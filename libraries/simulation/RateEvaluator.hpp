@@ -10,6 +10,7 @@
 #include "neighbours/NeighbourSearch.hpp"
 #include "simulation/Pipeline.hpp"
 #include "sph/Evaluator.hpp"
+#include "sph/KernelFrame.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -44,6 +45,8 @@ public:
     void rebuildNeighbours() { rebuildNeighbours_ = true; }
 
     const NeighbourSearch& neighbourSearch() const { return search_; }
+    // The kernel constants every pass of an evaluation reads (1/H, gradient norms).
+    const KernelFrame& kernelFrame() const { return frame_; }
     // A context for a pass over the current state, at the time last evaluated.
     StepContext context();
 
@@ -69,6 +72,7 @@ private:
     std::filesystem::path crashDir_;
     NeighbourSearch search_;
     const NeighbourList& pairs_ = search_.candidates(); // what every pass iterates over
+    KernelFrame frame_; // made after each h solve
     bool rebuildNeighbours_ = true;
     double time_ = 0; // of the state last evaluated
     std::vector<std::uint32_t> active_; // the active real particles, in index order

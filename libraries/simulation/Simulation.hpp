@@ -49,6 +49,7 @@ public:
     // The step's candidate pairs: a superset of the pairs within support (see NeighbourSearch).
     const NeighbourList& pairs() const { return evaluator_.pairs(); }
     const NeighbourSearch& neighbourSearch() const { return evaluator_.neighbourSearch(); }
+    const RateEvaluator& evaluator() const { return evaluator_; }
     const StageTimers& timers() const { return timers_; }
     const RunControl& control() const { return pipeline_.control(); }
     Formulation& formulation() { return pipeline_.formulation(); }

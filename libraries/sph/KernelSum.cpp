@@ -4,9 +4,9 @@
 
 namespace shizuku {
 
-void kernelSum(const StepContext& ctx, const double* w, std::vector<double>& invH, double* sum, double* dsumdh) {
+void kernelSum(const StepContext& ctx, const double* w, double* sum, double* dsumdh) {
     Particles& p = ctx.particles;
-    computeInverseSupport(p, ctx.supportRatio(), invH);
+    const std::vector<double>& invH = ctx.invH();
     const double gamma = ctx.supportRatio(); // H = γ h, so ∂W/∂h = γ ∂W/∂H
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
         struct Acc { double s; double ds; };

@@ -10,8 +10,7 @@
 namespace shizuku {
 
 // `w` has length p.total() with current ghost values; `sum` (and `dsumdh` unless null) get the
-// real particles' values. `invH` is scratch for the per-particle 1/H.
-void kernelSum(const StepContext& ctx, const double* w, std::vector<double>& invH, double* sum,
-               double* dsumdh = nullptr);
+// real particles' values.
+void kernelSum(const StepContext& ctx, const double* w, double* sum, double* dsumdh = nullptr);
 
 } // namespace shizuku

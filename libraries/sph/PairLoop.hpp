@@ -41,11 +41,12 @@ template <int D> struct Pair {
     double vdotdx; // (v_i - v_j) · (x_i - x_j)
 };
 
-// Per-particle 1/H, precomputed once so the inner loop has no division.
-inline void computeInverseSupport(Particles& p, double supportRatio, std::vector<double>& invH) {
+// Per-particle 1/H, precomputed once so the inner loop has no division (KernelFrame.hpp holds the
+// evaluation's).
+inline void computeInverseSupport(const Particles& p, double supportRatio, std::vector<double>& invH) {
     const double* h = p.scalar(field::smoothingLength);
     const std::size_t total = p.total();
-    resizeExact(invH, total); // held between steps (formulation scratch)
+    resizeExact(invH, total); // held between steps
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < total; ++i) invH[i] = 1.0 / (supportRatio * h[i]);
 }
@@ -56,7 +57,7 @@ inline void computeInverseSupport(Particles& p, double supportRatio, std::vector
 template <class K, int D>
 void computeGradientNorm(const std::vector<double>& invH, std::vector<double>& gradNorm) {
     const std::size_t total = invH.size();
-    gradNorm.resize(total);
+    resizeExact(gradNorm, total);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < total; ++i) {
         double invHD1 = invH[i] * invH[i];
@@ -104,13 +105,11 @@ inline Candidate candidate(const PairFrame& f, const double (&xi)[3], double inv
 }
 
 template <class K, int D, class Body>
-void forEachPaddedRow(const StepContext& ctx, const std::vector<double>& invH, Body&& body) {
-    std::vector<double> gradNorm;
-    computeGradientNorm<K, D>(invH, gradNorm);
+void forEachPaddedRow(const StepContext& ctx, Body&& body) {
     PairFrame frame;
     for (int k = 0; k < 3; ++k) frame.x[k] = ctx.particles.component(field::position, std::min(k, D - 1));
-    frame.iH = invH.data();
-    frame.gn = gradNorm.data();
+    frame.iH = ctx.invH().data();
+    frame.gn = ctx.frame->gradNorm.data();
     const std::size_t count = ctx.activeCount();
 #pragma omp parallel
     {

@@ -6,9 +6,11 @@
 #include "eos/Materials.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourList.hpp"
+#include "sph/KernelFrame.hpp"
 #include "sph/PairTerms.hpp"
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace shizuku {
@@ -30,6 +32,13 @@ struct StepContext {
     // The pair terms effects hand to the formulation's force loop in this evaluation (PairTerms.hpp);
     // null where no evaluator made the context (the effects then run their own passes).
     PairTerms* pairTerms = nullptr;
+    // The evaluation's kernel constants (1/H, gradient norms; KernelFrame.hpp), made once after
+    // the h solve and read by every pass.
+    const KernelFrame* frame = nullptr;
+    const std::vector<double>& invH() const {
+        if (!frame) throw std::logic_error("a pair pass ran outside an evaluation: the context has no kernel frame");
+        return frame->invH;
+    }
     double supportRatio() const { return kernel.supportRatio(particles.dim()); }
     std::size_t activeCount() const { return active ? active->size() : particles.size(); }
     std::size_t activeIndex(std::size_t a) const { return active ? (*active)[a] : a; }

@@ -55,7 +55,7 @@ struct Result {
     double fieldBytes = 0;           // fields of real and ghost particles, ids, ghost bookkeeping
     double listBytes = 0;            // the candidate list
     double searchBytes = 0;          // cell grid, cutoffs, positions at the last build
-    double scratchBytes = 0;         // the formulation's per-particle scratch
+    double scratchBytes = 0;         // the formulation's per-particle scratch and the evaluation's kernel frame
     double residentBytes = 0;        // growth of the process's resident memory, per particle
     double builds = 0;               // list builds per step
     std::map<std::string, double> stage; // ns per particle per step
@@ -155,7 +155,8 @@ std::vector<Result> measure(const std::filesystem::path& dir, const std::vector<
         r.fieldBytes = static_cast<double>(p.bytes()) / n;
         r.listBytes = static_cast<double>(sim.pairs().bytes()) / n;
         r.searchBytes = static_cast<double>(sim.neighbourSearch().bytes() - sim.pairs().bytes()) / n;
-        r.scratchBytes = static_cast<double>(sim.formulation().scratchBytes()) / n;
+        r.scratchBytes =
+            static_cast<double>(sim.formulation().scratchBytes() + sim.evaluator().kernelFrame().bytes()) / n;
         r.residentBytes = (residentBytes() - rss0) / n; // the run as a whole: all thread counts
         for (auto& [stage, sec] : r.stage) sec = 1e9 * sec / (n * allSteps);
     }

@@ -5,9 +5,9 @@
 
 namespace shizuku {
 
-void computeMassDensity(const StepContext& ctx, std::vector<double>& invH) {
+void computeMassDensity(const StepContext& ctx) {
     Particles& p = ctx.particles;
-    kernelSum(ctx, p.scalar(field::mass), invH, p.scalar(field::massDensity));
+    kernelSum(ctx, p.scalar(field::mass), p.scalar(field::massDensity));
 }
 
 ParamSpec viscosityDensityParam(const std::string& own, const std::string& ownDensity) {

@@ -20,8 +20,8 @@
 namespace shizuku {
 
 // ρ̂ of the real particles into field::massDensity (declared by the formulation; add it to the
-// ghost fields). `invH` is scratch.
-void computeMassDensity(const StepContext& ctx, std::vector<double>& invH);
+// ghost fields).
+void computeMassDensity(const StepContext& ctx);
 
 // The formulation key `viscosityDensity`: "mass" (write MassDensity) or `own` (the formulation's
 // name: the viscosity uses its Density, `ownDensity` in the description, e.g. "m q / U").

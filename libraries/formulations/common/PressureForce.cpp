@@ -38,8 +38,8 @@ struct ViscosityArrays {
 // viscosity's pair term (sph/PairTerms.hpp) is evaluated in the same loop. Template flags, so that
 // the common cases have nothing extra in their inner loop.
 template <class K, int D, bool Cross, bool Visc>
-void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::vector<double>& invH,
-                  double* divergenceSum, const ViscosityArrays* av) {
+void pressurePass(const StepContext& ctx, const PressureWeights& w, double* divergenceSum,
+                  const ViscosityArrays* av) {
     Particles& p = ctx.particles;
     const double* m = p.scalar(field::mass);
     const double* c = p.scalar(field::soundSpeed);
@@ -51,10 +51,8 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::v
     double* vsig = p.scalar(field::signalVelocity);
     double* a[3] = {p.component(field::acceleration, 0), p.component(field::acceleration, 1),
                     p.component(field::acceleration, 2)};
-    std::vector<double> gradNorm;
-    computeGradientNorm<K, D>(invH, gradNorm);
-    const double* gn = gradNorm.data();
-    const double* iH = invH.data();
+    const double* gn = ctx.frame->gradNorm.data();
+    const double* iH = ctx.invH().data();
     const double* xp[3];
     const double* v[3];
     for (int k = 0; k < 3; ++k) {
@@ -154,19 +152,17 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, const std::v
 
 } // namespace
 
-void addPressureForces(const StepContext& ctx, const PressureWeights& w, std::vector<double>& invH,
-                       double* divergenceSum) {
-    computeInverseSupport(ctx.particles, ctx.supportRatio(), invH);
+void addPressureForces(const StepContext& ctx, const PressureWeights& w, double* divergenceSum) {
     std::optional<ViscosityArrays> av;
     if (ctx.pairTerms && ctx.pairTerms->viscosity) av.emplace(*ctx.pairTerms->viscosity, ctx.particles.total());
     const ViscosityArrays* v = av ? &*av : nullptr;
     withKernel(ctx.kernel, ctx.particles.dim(), [&]<class K, int D>() {
         if (w.g) {
-            if (v) pressurePass<K, D, true, true>(ctx, w, invH, divergenceSum, v);
-            else pressurePass<K, D, true, false>(ctx, w, invH, divergenceSum, v);
+            if (v) pressurePass<K, D, true, true>(ctx, w, divergenceSum, v);
+            else pressurePass<K, D, true, false>(ctx, w, divergenceSum, v);
         } else {
-            if (v) pressurePass<K, D, false, true>(ctx, w, invH, divergenceSum, v);
-            else pressurePass<K, D, false, false>(ctx, w, invH, divergenceSum, v);
+            if (v) pressurePass<K, D, false, true>(ctx, w, divergenceSum, v);
+            else pressurePass<K, D, false, false>(ctx, w, divergenceSum, v);
         }
     });
 }

@@ -34,11 +34,10 @@ struct PressureWeights {
 
 // Adds the pressure acceleration to Acceleration and dU_i/dt / m_i to InternalEnergyRate, raises
 // SignalVelocity to max(Monaghan v_sig over pairs, 2 c_i), and writes S_i to divergenceSum
-// (real particles) unless it is null. `invH` is scratch. Only the particles of ctx.active (all
+// (real particles) unless it is null. Only the particles of ctx.active (all
 // real ones when it is null) are computed and written. The pair terms effects handed over in
 // ctx.pairTerms (the artificial viscosity) are evaluated in the same loop and added after the
 // pressure terms, as the effect's own pass would add them.
-void addPressureForces(const StepContext& ctx, const PressureWeights& w, std::vector<double>& invH,
-                       double* divergenceSum);
+void addPressureForces(const StepContext& ctx, const PressureWeights& w, double* divergenceSum);
 
 } // namespace shizuku

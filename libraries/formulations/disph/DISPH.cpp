@@ -117,7 +117,7 @@ void DISPH::computeState(StepContext& ctx) {
     if (hFromNumber_) {
         // h was set by n = Σ W: q = Σ U W is a second sum at that h, with its own ∂q/∂h.
         resizeExact(dqdh_, n);
-        kernelSum(ctx, U, invH_, q, dqdh_.data());
+        kernelSum(ctx, U, q, dqdh_.data());
     } else {
         std::copy(s, s + n, q);
     }
@@ -141,7 +141,7 @@ void DISPH::computeState(StepContext& ctx) {
         }
         c[i] = ctx.materials.eos(mat[i]).soundSpeed(rho[i], u[i]);
     });
-    if (massDensityForViscosity_) computeMassDensity(ctx, invH_);
+    if (massDensityForViscosity_) computeMassDensity(ctx);
 }
 
 // P = (γ-1) q comes from the kernel sum q = Σ U W, fixed before the effects' prepare(): no boundary
@@ -168,7 +168,7 @@ void DISPH::computeRates(StepContext& ctx) {
         w.g = p.scalar(crossField);
         w.xTilde = p.scalar(unitField);
     }
-    addPressureForces(ctx, w, invH_, nullptr);
+    addPressureForces(ctx, w, nullptr);
 }
 
 namespace {

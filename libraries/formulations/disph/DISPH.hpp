@@ -25,7 +25,7 @@ public:
     void computeRates(StepContext& ctx) override;
     StateContract stateContract() const override;
     std::string individualTimeStepsLimitation() const override { return ""; }
-    std::size_t scratchBytes() const override { return heldBytes(gamma_, invH_); }
+    std::size_t scratchBytes() const override { return heldBytes(gamma_); }
 
 private:
     // γ of each material; RunError (materialsLimitation's message) if an EOS has no constant γ.
@@ -38,7 +38,6 @@ private:
     std::vector<double> gamma_;
     const Materials* gammaOf_ = nullptr; // the materials gamma_ was taken from
     double lastTime_ = 0;                // time of the last state seen, for messages
-    std::vector<double> invH_;
 };
 
 } // namespace shizuku

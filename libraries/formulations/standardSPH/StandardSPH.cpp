@@ -75,7 +75,7 @@ void StandardSPH::computeRates(StepContext& ctx) {
     PressureWeights w;
     w.x = p.scalar(field::mass);
     w.pi = pi;
-    addPressureForces(ctx, w, invH_, nullptr);
+    addPressureForces(ctx, w, nullptr);
 }
 
 namespace {

@@ -17,10 +17,8 @@ public:
     void computeRates(StepContext& ctx) override;
     StateContract stateContract() const override;
     std::string individualTimeStepsLimitation() const override { return ""; }
-    std::size_t scratchBytes() const override { return heldBytes(invH_); }
 
 private:
-    std::vector<double> invH_;
 };
 
 } // namespace shizuku

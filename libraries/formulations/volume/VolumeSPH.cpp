@@ -140,7 +140,7 @@ void VolumeSPH::computeRates(StepContext& ctx) {
         w.pi = pressureFactor_.data();
     }
     resizeExact(divSum_, n);
-    addPressureForces(ctx, w, invH_, divSum_.data());
+    addPressureForces(ctx, w, divSum_.data());
     // dV_i/dt = V_i (∇·v)_i with (∇·v)_i = -φ_i S_i: the same sum as dU_i/dt = P_i φ_i V_i S_i,
     // so dU_i = -P_i dV_i holds exactly for the semi-discrete rates.
     double* dV = p.scalar(field::volumeRate);

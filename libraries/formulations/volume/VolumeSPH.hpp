@@ -27,7 +27,7 @@ public:
     void computeState(StepContext& ctx) override;
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;
-    std::size_t scratchBytes() const override { return heldBytes(divSum_, phi_, pressureFactor_, invH_); }
+    std::size_t scratchBytes() const override { return heldBytes(divSum_, phi_, pressureFactor_); }
     std::vector<EvolvedField> evolvedFields() const override;
     StateContract stateContract() const override;
     std::string statistics() const override;
@@ -51,7 +51,6 @@ private:
     bool haveInitial_ = false;
     std::vector<double> divSum_;
     std::vector<double> phi_, pressureFactor_; // φ_i and P_i φ_i (normalised divergence only)
-    std::vector<double> invH_;
 };
 
 } // namespace shizuku

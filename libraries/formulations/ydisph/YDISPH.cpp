@@ -109,7 +109,7 @@ void YDISPH::computeState(StepContext& ctx) {
     if (ctx.startup) {
         usePrescribedDensity(ctx);
         evaluateEos(ctx);
-        if (settings_.massDensityForViscosity) computeMassDensity(ctx, invH_);
+        if (settings_.massDensityForViscosity) computeMassDensity(ctx);
         return;
     }
     const int D = p.dim();
@@ -125,7 +125,7 @@ void YDISPH::computeState(StepContext& ctx) {
     if (settings_.hFromNumber) {
         resizeExact(ySum_, n);
         resizeExact(dySumDh_, n);
-        kernelSum(ctx, Y, invH_, ySum_.data(), dySumDh_.data());
+        kernelSum(ctx, Y, ySum_.data(), dySumDh_.data());
     }
     const double* s = settings_.hFromNumber ? ySum_.data() : numberSum;
     const double* dsdh = settings_.hFromNumber ? dySumDh_.data() : dndh;
@@ -166,7 +166,7 @@ void YDISPH::computeState(StepContext& ctx) {
         double* Z = p.scalar(zField);
         for (std::size_t i = 0; i < n; ++i) Z[i] = std::pow(P[i], alpha) * Y[i] / s[i];
         p.updateGhosts({zField});
-        kernelSum(ctx, Z, invH_, y.data(), dydh.data());
+        kernelSum(ctx, Z, y.data(), dydh.data());
     }
     double* Pi = p.scalar(factorField);
     double* g = p.scalar(crossField);
@@ -179,7 +179,7 @@ void YDISPH::computeState(StepContext& ctx) {
         g[i] = dndh[i] == 0 ? 0.0 : h[i] * dydh[i] / (D * hSum[i]) * f[i];
         divScale_[i] = 1.0 / y[i];
     }
-    if (settings_.massDensityForViscosity) computeMassDensity(ctx, invH_);
+    if (settings_.massDensityForViscosity) computeMassDensity(ctx);
 }
 
 std::vector<std::string> YDISPH::ghostFields() const {
@@ -200,7 +200,7 @@ void YDISPH::computeRates(StepContext& ctx) {
     w.g = p.scalar(crossField);
     w.xTilde = settings_.hFromNumber ? ones_.data() : p.scalar(field::pressureVolume);
     resizeExact(divSum_, n);
-    addPressureForces(ctx, w, invH_, divSum_.data());
+    addPressureForces(ctx, w, divSum_.data());
     // dY/dt = Y (1 - Γ) ∇·v with the same ∇·v as the energy equation (dU/dt = -p ΔV ∇·v).
     const double* Y = p.scalar(field::pressureVolume);
     double* dY = p.scalar(field::pressureVolumeRate);
@@ -251,7 +251,7 @@ void YDISPH::reconcileOnce(StepContext& ctx) {
         dYdp_[i] = std::isfinite(inverseGamma) ? Y[i] / pressure_[i] * (1 - inverseGamma) : 0.0;
     });
     p.updateGhosts({field::pressureVolume});
-    kernelSum(ctx, Y, invH_, sum_.data());
+    kernelSum(ctx, Y, sum_.data());
 }
 
 void YDISPH::afterUpdate(StepContext& ctx) {
@@ -261,7 +261,7 @@ void YDISPH::afterUpdate(StepContext& ctx) {
     // p from the time-integrated Y (positions and h are those of the last evaluation).
     resizeExact(sum_, n);
     p.updateGhosts({field::pressureVolume});
-    kernelSum(ctx, p.scalar(field::pressureVolume), invH_, sum_.data());
+    kernelSum(ctx, p.scalar(field::pressureVolume), sum_.data());
     int it = 0;
     double residual = reconciliationResidual(ctx);
     while (residual >= settings_.tolerance && it < settings_.maxIterations) {
@@ -304,7 +304,7 @@ void YDISPH::newtonStep(StepContext& ctx) {
     // forcing) measured more Newton steps and more time in the impact and the column, tighter
     // (1e-12) only more linear iterations.
     const double linearTolerance = 1e-6;
-    const PressureCorrectionSolve solve = solvePressureCorrection(ctx, invH_, dYdp_, H, linearTolerance, delta_);
+    const PressureCorrectionSolve solve = solvePressureCorrection(ctx, ctx.invH(), dYdp_, H, linearTolerance, delta_);
     ++newtonSteps_;
     linearIterations_ += solve.iterations;
     worstLinearResidual_ = std::max(worstLinearResidual_, solve.residual);

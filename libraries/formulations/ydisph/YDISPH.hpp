@@ -32,7 +32,7 @@ public:
     std::vector<std::string> ghostFields() const override;
     void computeRates(StepContext& ctx) override;
     std::size_t scratchBytes() const override {
-        return heldBytes(gamma_, divScale_, divSum_, sum_, rho_, pressure_, invH_, pUsed_, dYdp_, delta_, ySum_,
+        return heldBytes(gamma_, divScale_, divSum_, sum_, rho_, pressure_, pUsed_, dYdp_, delta_, ySum_,
                          dySumDh_, ones_);
     }
     std::vector<EvolvedField> evolvedFields() const override;
@@ -75,7 +75,6 @@ private:
     std::vector<double> pUsed_, dYdp_, delta_;   // Newton scratch
     std::vector<double> ySum_, dySumDh_;         // p = Σ Y W and ∂p/∂h at the h of n (hFrom: number)
     std::vector<double> ones_;                   // x̃ = 1: the h weight of hFrom: number
-    std::vector<double> invH_;
     // Reconciliation statistics.
     long steps_ = 0, iterations_ = 0, cappedSteps_ = 0;
     int maxIterationsSeen_ = 0, lastIterations_ = 0;

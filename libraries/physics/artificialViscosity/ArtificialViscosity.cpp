@@ -60,7 +60,7 @@ void ArtificialViscosity::prepare(StepContext& ctx) {
 void ArtificialViscosity::computeSwitches(StepContext& ctx) {
     if (!balsara_ && !switch_) return;
     Particles& p = ctx.particles;
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
+    const std::vector<double>& invH = ctx.invH();
     const double* m = p.scalar(field::mass);
     const double* rho = p.scalar(density_);
     const double* c = p.scalar(field::soundSpeed);
@@ -73,7 +73,7 @@ void ArtificialViscosity::computeSwitches(StepContext& ctx) {
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
         struct Acc { double div; double curl[3]; };
         forEachPair<K, D, Acc>(
-            ctx, invH_,
+            ctx, invH,
             [&](Acc& acc, const Pair<D>& pr) {
                 // ∇·v_i = -(1/ρ_i) Σ m_j v_ij·∇W,  ∇×v_i = -(1/ρ_i) Σ m_j v_ij×∇W
                 const double w = m[pr.j] * pr.dWi;
@@ -112,7 +112,7 @@ void ArtificialViscosity::restored(const StepContext& ctx) {
 void ArtificialViscosity::addRates(StepContext& ctx) {
     if (fused_ && ctx.pairTerms) return; // the formulation's force loop added them
     Particles& p = ctx.particles;
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
+    const std::vector<double>& invH = ctx.invH();
     const double* m = p.scalar(field::mass);
     const double* rho = p.scalar(density_);
     const double* c = p.scalar(field::soundSpeed);
@@ -126,7 +126,7 @@ void ArtificialViscosity::addRates(StepContext& ctx) {
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
         struct Acc { double a[D]; double du; double vs; };
         forEachPair<K, D, Acc>(
-            ctx, invH_,
+            ctx, invH,
             [&](Acc& acc, const Pair<D>& pr) {
                 if (pr.vdotdx >= 0 || pr.r <= 0) return; // only approaching pairs
                 const double w = pr.vdotdx / pr.r;

@@ -37,7 +37,6 @@ private:
     bool fused_ = false;    // granted: the formulation's force loop evaluates the pair term
     // The density of the pair terms (the formulation's contract): a mass sum Σ m W.
     std::string density_ = field::density;
-    std::vector<double> invH_;
 };
 
 } // namespace shizuku

@@ -81,15 +81,14 @@ void DensityDiffusion::prepare(StepContext& ctx) {
     resolve(ctx);
     if (!renormalised_) return;
     Particles& p = ctx.particles;
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
-    fillPairData(p);
+    fillPairData(p, ctx.invH());
     double* G[3] = {p.component(gradientField, 0), p.component(gradientField, 1), p.component(gradientField, 2)};
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() { gradientPass<K, D>(ctx, G); });
 }
 
 // Per particle (real and ghost), so that the pair loops have neither a division nor a test:
 // H, m/ρ, and 1 or 0 for a material that takes part or not.
-void DensityDiffusion::fillPairData(const Particles& p) {
+void DensityDiffusion::fillPairData(const Particles& p, const std::vector<double>& invH) {
     const auto& mat = p.materials();
     const char* on = active_.data();
     const double* m = p.scalar(field::mass);
@@ -100,7 +99,7 @@ void DensityDiffusion::fillPairData(const Particles& p) {
     resizeExact(takesPart_, total);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < total; ++k) {
-        support_[k] = 1.0 / invH_[k];
+        support_[k] = 1.0 / invH[k];
         volumeOverRho_[k] = m[k] / rho[k];
         takesPart_[k] = on[mat[k]] ? 1.0 : 0.0;
     }
@@ -113,7 +112,7 @@ void DensityDiffusion::gradientPass(const StepContext& ctx, double* const (&G)[3
     const double* rho = ctx.particles.scalar(field::density);
     const double* vr = volumeOverRho_.data();
     const double* part = takesPart_.data();
-    forEachPaddedRow<K, D>(ctx, invH_, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
+    forEachPaddedRow<K, D>(ctx, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
         if (part[i] == 0) { // no pair of i takes part: M = 0, b = 0, and G = b
             for (int a = 0; a < D; ++a) G[a][i] = 0;
             return;
@@ -165,7 +164,6 @@ void DensityDiffusion::gradientPass(const StepContext& ctx, double* const (&G)[3
 void DensityDiffusion::addRates(StepContext& ctx) {
     resolve(ctx);
     Particles& p = ctx.particles;
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
     const double* rho = p.scalar(field::density);
     const double* c = p.scalar(field::soundSpeed);
     const double* V = p.scalar(volume_->value);
@@ -177,7 +175,7 @@ void DensityDiffusion::addRates(StepContext& ctx) {
     // Again, not the arrays of prepare(): effects listed after this one (walls) may have set
     // densities in their prepare(), and m/ρ must be the current one (a streaming loop, cheap
     // beside the pair pass).
-    fillPairData(p);
+    fillPairData(p, ctx.invH());
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
         if (renormalised_) diffusionPass<K, D, true>(ctx, G, rho, c, V, dV);
         else diffusionPass<K, D, false>(ctx, G, rho, c, V, dV);
@@ -196,7 +194,7 @@ void DensityDiffusion::diffusionPass(const StepContext& ctx, const double* const
     const double* vr = volumeOverRho_.data();
     const double* part = takesPart_.data();
     const double* g3[3] = {G[0], G[D > 1 ? 1 : 0], G[D > 2 ? 2 : 0]};
-    forEachPaddedRow<K, D>(ctx, invH_, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
+    forEachPaddedRow<K, D>(ctx, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
         if (part[i] == 0) return;
         const std::uint32_t* idx = row.data();
         const std::size_t count = row.size();

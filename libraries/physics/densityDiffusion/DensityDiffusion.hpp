@@ -44,7 +44,7 @@ public:
 
 private:
     void resolve(const StepContext& ctx);
-    void fillPairData(const Particles& p);
+    void fillPairData(const Particles& p, const std::vector<double>& invH);
     template <class K, int D> void gradientPass(const StepContext& ctx, double* const (&G)[3]) const;
     template <class K, int D, bool Renormalised>
     void diffusionPass(const StepContext& ctx, const double* const (&G)[3], const double* rho, const double* c,
@@ -56,7 +56,6 @@ private:
     std::vector<char> active_;               // per material index: takes part
     Dictionary where_;
     std::optional<EvolvedField> volume_; // the formulation's evolved volume V and dV/dt
-    std::vector<double> invH_;
     std::vector<double> support_, volumeOverRho_, takesPart_; // per particle, for the pair loop
 };
 

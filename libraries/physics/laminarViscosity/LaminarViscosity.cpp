@@ -58,7 +58,7 @@ void LaminarViscosity::prepare(StepContext& ctx) {
         v[k] = p.component(field::velocity, k);
         std::copy_n(v[k], n, vv[k]);
     }
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
+    const std::vector<double>& invH = ctx.invH();
     const int wall = wallMaterial_;
     withKernel(ctx.kernel, D, [&]<class K, int Dim>() {
         const double* x[3];
@@ -77,7 +77,7 @@ void LaminarViscosity::prepare(StepContext& ctx) {
                         const double d = x[k][i] - x[k][j];
                         r2 += d * d;
                     }
-                    const double W = kernelW<K, Dim>(std::sqrt(r2), invH_[i]);
+                    const double W = kernelW<K, Dim>(std::sqrt(r2), invH[i]);
                     sumW += W;
                     for (int k = 0; k < Dim; ++k) sumV[k] += v[k][j] * W;
                 }
@@ -97,7 +97,7 @@ namespace {
 // With no-slip walls, wall particles are held in place (walls zeroes their rates): their rows are
 // skipped.
 template <class K, int D, bool NoSlip>
-void laminarPass(const StepContext& ctx, const std::vector<double>& invH, double nu, int wall,
+void laminarPass(const StepContext& ctx, double nu, int wall,
                  const double* const (&w)[3]) {
     Particles& p = ctx.particles;
     const double* m = p.scalar(field::mass);
@@ -108,7 +108,7 @@ void laminarPass(const StepContext& ctx, const std::vector<double>& invH, double
     double* acc[3] = {p.component(field::acceleration, 0), p.component(field::acceleration, 1),
                       p.component(field::acceleration, 2)};
     const double* wv[3] = {w[0], w[std::min(1, D - 1)], w[std::min(2, D - 1)]};
-    forEachPaddedRow<K, D>(ctx, invH, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
+    forEachPaddedRow<K, D>(ctx, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
         if (NoSlip && mat[i] == wall) return;
         const std::uint32_t* idx = row.data();
         const std::size_t count = row.size();
@@ -144,13 +144,12 @@ void laminarPass(const StepContext& ctx, const std::vector<double>& invH, double
 void LaminarViscosity::addRates(StepContext& ctx) {
     resolve(ctx);
     Particles& p = ctx.particles;
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
     const bool noSlip = wallMaterial_ >= 0;
     const char* velocityName = noSlip ? viscousVelocity : field::velocity;
     const double* w[3] = {p.component(velocityName, 0), p.component(velocityName, 1), p.component(velocityName, 2)};
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
-        if (noSlip) laminarPass<K, D, true>(ctx, invH_, nu_, wallMaterial_, w);
-        else laminarPass<K, D, false>(ctx, invH_, nu_, wallMaterial_, w);
+        if (noSlip) laminarPass<K, D, true>(ctx, nu_, wallMaterial_, w);
+        else laminarPass<K, D, false>(ctx, nu_, wallMaterial_, w);
     });
 }
 

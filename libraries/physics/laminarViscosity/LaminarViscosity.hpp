@@ -44,7 +44,6 @@ private:
     Dictionary where_;
     int wallMaterial_ = -1;      // resolved on first use; -1 with no noSlip
     bool resolved_ = false;
-    std::vector<double> invH_;
 };
 
 } // namespace shizuku

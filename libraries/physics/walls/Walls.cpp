@@ -59,7 +59,7 @@ void Walls::prepare(StepContext& ctx) {
         if (mat[i] == material_) walls_.push_back(i);
     }
     if (!settings_.adami) return;
-    computeInverseSupport(p, ctx.supportRatio(), invH_);
+    const std::vector<double>& invH = ctx.invH();
     const double* u = p.scalar(field::internalEnergy);
     double* rho = p.scalar(field::density);
     double* P = p.scalar(field::pressure);
@@ -89,7 +89,7 @@ void Walls::prepare(StepContext& ctx) {
                         r2 += d * d;
                         gr += g[k] * d;
                     }
-                    const double W = kernelW<K, D>(std::sqrt(r2), invH_[i]);
+                    const double W = kernelW<K, D>(std::sqrt(r2), invH[i]);
                     sumW += W;
                     sumP += P[j] * W;
                     sumHydro += rho[j] * gr * W;

@@ -57,7 +57,6 @@ private:
     std::optional<BoundaryStateOverride> override_;
     std::vector<std::string> ghostFields_;
     std::vector<std::size_t> walls_; // indices of the real wall particles in this step's order
-    std::vector<double> invH_;
 };
 
 } // namespace shizuku
