@@ -53,6 +53,7 @@ public:
     const StageTimers& timers() const { return timers_; }
     const RunControl& control() const { return pipeline_.control(); }
     Formulation& formulation() { return pipeline_.formulation(); }
+    const Formulation& formulation() const { return pipeline_.formulation(); }
     const Integrator& integrator() const { return pipeline_.integrator(); }
     const Kernel& kernel() const { return pipeline_.kernel(); }
     const Materials& materials() const { return pipeline_.materials(); }

@@ -17,9 +17,10 @@ namespace shizuku::bench {
 
 namespace fs = std::filesystem;
 
-// `perSide` particles per unit length in a unit box of dimension `dim`.
+// `perSide` particles per unit length in a unit box of dimension `dim`; `physics`, when not empty,
+// is written as constant/physics (e.g. the artificial viscosity).
 inline fs::path writeBoxCase(int dim, int perSide, const std::string& formulation, double eta,
-                             const std::string& kernel = "cubicSpline") {
+                             const std::string& kernel = "cubicSpline", const std::string& physics = "") {
     std::random_device rd;
     fs::path dir = fs::temp_directory_path() / fmt::format("shizuku-bench-{}", rd()) / "box";
     fs::create_directories(dir / "system");
@@ -41,6 +42,7 @@ inline fs::path writeBoxCase(int dim, int perSide, const std::string& formulatio
                        "    material: gas\n    fields: {{Density: 1, Pressure: 1, Velocity: {}}}\n",
                        lo, hi, 1.0 / perSide, vel);
     std::ofstream(dir / "constant/materials") << "gas:\n  eos: {type: idealGas, gamma: 1.6666666666666667}\n";
+    if (!physics.empty()) std::ofstream(dir / "constant/physics") << physics << "\n";
     Case c(dir);
     Materials m = Materials::fromDictionary(c.materials());
     Particles p = generateParticles(c.initDict(), dim, m);

@@ -4,6 +4,7 @@
 // (their blocks of steps interleaved), as the median of several repetitions.
 //   runBoxBenchmark [--dim 3] [--per-side 64] [--formulation standardSPH] [--steps 10] [--repeat 3]
 //                   [--threads 1,2] [--pin] [--scaling 22,32,46,64,100] [--core-check]
+//                   [--viscosity '{alpha: 1, balsara: true}' [--compare]]
 #include "BoxCase.hpp"
 
 #include "simulation/Simulation.hpp"
@@ -22,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 
 using namespace shizuku;
 
@@ -97,70 +99,117 @@ private:
     cpu_set_t saved_{};
 };
 
-std::vector<Result> measure(const std::filesystem::path& dir, const std::vector<RunSpec>& runs, int steps, int repeat,
-                            std::vector<double>* pairedSpeedups = nullptr) {
-    // The thread pool is created before any pinning: a worker inherits the affinity of the
-    // thread that creates it, and workers created while the master is pinned would share its CPU.
+// What the blocks of one run spec add up to.
+struct Accumulated {
+    std::vector<double> per, cpu; // ns per particle per step, one entry per block
+    double wall = 0, pairs = 0, builds = 0;
+    std::map<std::string, double> stage; // seconds
+};
+
+// One block of `steps` steps of `sim` as `run` says (threads, pinning), added to `acc`.
+void timeBlock(Simulation& sim, const RunSpec& run, int steps, Accumulated& acc) {
+    const double n = static_cast<double>(sim.particles().size());
+    omp_set_num_threads(run.threads);
+    const PinnedTo pin(run.cpu);
+    const StageTimers before = sim.timers();
+    const std::uint64_t pairs0 = sim.pairCount(), builds0 = sim.listBuilds();
+    const double t0 = wallSeconds();
+    const std::clock_t c0 = std::clock();
+    for (int s = 0; s < steps; ++s) sim.step(1e30);
+    const double wall = wallSeconds() - t0;
+    const double cpuSec = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    acc.wall += wall;
+    acc.per.push_back(1e9 * wall / (n * steps));
+    acc.cpu.push_back(1e9 * cpuSec / (n * steps));
+    acc.pairs += static_cast<double>(sim.pairCount() - pairs0);
+    acc.builds += static_cast<double>(sim.listBuilds() - builds0);
+    for (const auto& stage : sim.timers().stages()) acc.stage[stage] += sim.timers().seconds(stage) - before.seconds(stage);
+}
+
+// The medians and per-step figures of the blocks in `acc`, each of `steps` steps.
+Result summarise(const Simulation& sim, const RunSpec& run, const Accumulated& acc, int steps, double rss0) {
+    const Particles& p = sim.particles();
+    const double n = static_cast<double>(p.size());
+    const double allSteps = static_cast<double>(steps) * static_cast<double>(acc.per.size());
+    Result r;
+    r.threads = run.threads;
+    r.cpu = run.cpu;
+    r.particles = p.size();
+    r.cpuNsPerStep = median(acc.cpu);
+    r.nsPerStep = median(acc.per);
+    r.pairsPerSecond = acc.pairs / acc.wall;
+    r.neighbours = acc.pairs / allSteps / n;
+    r.candidates = static_cast<double>(sim.pairs().pairs()) / n;
+    r.builds = acc.builds / allSteps;
+    r.fieldBytes = static_cast<double>(p.bytes()) / n;
+    r.listBytes = static_cast<double>(sim.pairs().bytes()) / n;
+    r.searchBytes = static_cast<double>(sim.neighbourSearch().bytes() - sim.pairs().bytes()) / n;
+    r.scratchBytes = static_cast<double>(sim.formulation().scratchBytes() + sim.evaluator().kernelFrame().bytes()) / n;
+    r.residentBytes = (residentBytes() - rss0) / n; // the run as a whole: all thread counts
+    for (const auto& [stage, sec] : acc.stage) r.stage[stage] = 1e9 * sec / (n * allSteps);
+    return r;
+}
+
+// A simulation of the case in `dir`, warmed up: two rate evaluations and one step.
+std::unique_ptr<Simulation> warmedUp(const Case& c, int threads) {
+    auto sim = std::make_unique<Simulation>(c);
+    omp_set_num_threads(threads);
+    sim->initialise();
+    sim->step(1e30);
+    return sim;
+}
+
+// The thread pool is created before any pinning: a worker inherits the affinity of the thread
+// that creates it, and workers created while the master is pinned would share its CPU.
+void createThreadPool(const std::vector<RunSpec>& runs) {
     int most = 1;
     for (const RunSpec& r : runs) most = std::max(most, r.threads);
 #pragma omp parallel num_threads(most)
     {
     }
+}
+
+std::vector<Result> measure(const std::filesystem::path& dir, const std::vector<RunSpec>& runs, int steps, int repeat,
+                            std::vector<double>* pairedSpeedups = nullptr) {
+    createThreadPool(runs);
     const double rss0 = residentBytes();
     Case c(dir);
-    Simulation sim(c);
-    omp_set_num_threads(runs.front().threads);
-    sim.initialise(); // warm-up: two rate evaluations
-    sim.step(1e30);
-    const double n = static_cast<double>(sim.particles().size());
+    const auto sim = warmedUp(c, runs.front().threads);
     const std::size_t nt = runs.size();
-    std::vector<Result> results(nt);
-    std::vector<std::vector<double>> per(nt), cpu(nt);
-    std::vector<double> wallTotal(nt, 0), pairs(nt, 0), builds(nt, 0);
+    std::vector<Accumulated> acc(nt);
     for (int k = 0; k < repeat; ++k) {
-        for (std::size_t t = 0; t < nt; ++t) {
-            omp_set_num_threads(runs[t].threads);
-            const PinnedTo pin(runs[t].cpu);
-            const StageTimers before = sim.timers();
-            const std::uint64_t pairs0 = sim.pairCount(), builds0 = sim.listBuilds();
-            const double t0 = wallSeconds();
-            const std::clock_t c0 = std::clock();
-            for (int s = 0; s < steps; ++s) sim.step(1e30);
-            const double wall = wallSeconds() - t0;
-            const double cpuSec = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-            wallTotal[t] += wall;
-            per[t].push_back(1e9 * wall / (n * steps));
-            cpu[t].push_back(1e9 * cpuSec / (n * steps));
-            pairs[t] += static_cast<double>(sim.pairCount() - pairs0);
-            builds[t] += static_cast<double>(sim.listBuilds() - builds0);
-            for (const auto& stage : sim.timers().stages()) {
-                results[t].stage[stage] += sim.timers().seconds(stage) - before.seconds(stage);
-            }
-        }
-        if (pairedSpeedups && nt > 1) pairedSpeedups->push_back(per[0].back() / per[nt - 1].back());
+        for (std::size_t t = 0; t < nt; ++t) timeBlock(*sim, runs[t], steps, acc[t]);
+        if (pairedSpeedups && nt > 1) pairedSpeedups->push_back(acc[0].per.back() / acc[nt - 1].per.back());
     }
-    const double allSteps = static_cast<double>(steps) * repeat;
-    const Particles& p = sim.particles();
-    for (std::size_t t = 0; t < nt; ++t) {
-        Result& r = results[t];
-        r.threads = runs[t].threads;
-        r.cpu = runs[t].cpu;
-        r.particles = sim.particles().size();
-        r.cpuNsPerStep = median(cpu[t]);
-        r.nsPerStep = median(per[t]);
-        r.pairsPerSecond = pairs[t] / wallTotal[t];
-        r.neighbours = pairs[t] / allSteps / n;
-        r.candidates = static_cast<double>(sim.pairs().pairs()) / n;
-        r.builds = builds[t] / allSteps;
-        r.fieldBytes = static_cast<double>(p.bytes()) / n;
-        r.listBytes = static_cast<double>(sim.pairs().bytes()) / n;
-        r.searchBytes = static_cast<double>(sim.neighbourSearch().bytes() - sim.pairs().bytes()) / n;
-        r.scratchBytes =
-            static_cast<double>(sim.formulation().scratchBytes() + sim.evaluator().kernelFrame().bytes()) / n;
-        r.residentBytes = (residentBytes() - rss0) / n; // the run as a whole: all thread counts
-        for (auto& [stage, sec] : r.stage) sec = 1e9 * sec / (n * allSteps);
-    }
+    std::vector<Result> results;
+    for (std::size_t t = 0; t < nt; ++t) results.push_back(summarise(*sim, runs[t], acc[t], steps, rss0));
     return results;
+}
+
+// Two scenes of the same box in one run (the plain box and the box with an effect), their blocks
+// interleaved on one thread count: what the effect costs, as the median of the repetitions' own
+// ratios, so that a change of the machine's speed hits both alike.
+struct SceneComparison {
+    Result plain, with;
+    std::vector<double> ratios; // with / plain, per repetition
+};
+SceneComparison compareScenes(const std::filesystem::path& plainDir, const std::filesystem::path& withDir,
+                              const RunSpec& run, int steps, int repeat) {
+    createThreadPool({run});
+    const double rss0 = residentBytes();
+    Case plainCase(plainDir), withCase(withDir);
+    const auto plain = warmedUp(plainCase, run.threads);
+    const auto with = warmedUp(withCase, run.threads);
+    Accumulated a, b;
+    SceneComparison out;
+    for (int k = 0; k < repeat; ++k) {
+        timeBlock(*plain, run, steps, a);
+        timeBlock(*with, run, steps, b);
+        out.ratios.push_back(b.per.back() / a.per.back());
+    }
+    out.plain = summarise(*plain, run, a, steps, rss0);
+    out.with = summarise(*with, run, b, steps, rss0);
+    return out;
 }
 
 // The stages the "density + force" counts: h solve (density), EOS, force pass.
@@ -282,24 +331,64 @@ int main(int argc, char** argv) {
     app.add_option("--scaling", scaling, "per-side values for a scaling table (one thread)")->delimiter(',');
     app.add_flag("--core-check", check, "first time a fixed-work loop on 1 and 2 threads");
     app.add_flag("--pin", pin, "run the one-thread blocks pinned to each CPU in turn (their speeds can differ)");
+    std::string viscosity;
+    bool compare = false;
+    app.add_flag("--compare", compare,
+                 "with --viscosity: the box with and without it in one run, blocks interleaved, on the first of "
+                 "--threads; prints the cost ratio");
+    app.add_option("--viscosity", viscosity,
+                   "an artificialViscosity entry for constant/physics, e.g. '{alpha: 1, balsara: true}' (default: none)");
     CLI11_PARSE(app, argc, argv);
     if (eta == 0) eta = dim == 3 ? 1.2348 : dim == 2 ? 1.59 : 1.2;
+    std::string physics;
+    if (!viscosity.empty()) {
+        if (viscosity.front() != '{' || viscosity.back() != '}') {
+            fmt::print(stderr, "--viscosity '{}': give a dictionary such as '{{alpha: 1, balsara: true}}'\n", viscosity);
+            return 2;
+        }
+        physics = "viscosity: {type: artificialViscosity, " + viscosity.substr(1);
+    }
+    const std::string scene = physics.empty() ? "no effects" : physics;
     spdlog::set_level(spdlog::level::warn);
     if (check) coreCheck();
+    if (compare) {
+        if (physics.empty()) {
+            fmt::print(stderr, "--compare needs --viscosity: the scene to compare with the plain box\n");
+            return 2;
+        }
+        const auto plainDir = bench::writeBoxCase(dim, perSide, formulation, eta, kernel);
+        const auto withDir = bench::writeBoxCase(dim, perSide, formulation, eta, kernel, physics);
+        fmt::print("{}D box, {} per side, {}, {}, eta {}: plain against {}, {} steps x {} repetitions interleaved, "
+                   "{} thread(s)\n",
+                   dim, perSide, formulation, kernel, eta, physics, steps, repeat, threads.front());
+        const SceneComparison r = compareScenes(plainDir, withDir, RunSpec{threads.front(), -1}, steps, repeat);
+        printHeader();
+        fmt::print("without the effect:\n");
+        printResult(r.plain);
+        fmt::print("with it:\n");
+        printResult(r.with);
+        std::vector<double> ratios = r.ratios;
+        std::sort(ratios.begin(), ratios.end());
+        fmt::print("with / without: whole step {:.2f}x (median of the {} repetitions' own ratios, range {:.2f}-{:.2f}x)\n",
+                   median(ratios), ratios.size(), ratios.front(), ratios.back());
+        std::filesystem::remove_all(plainDir.parent_path());
+        std::filesystem::remove_all(withDir.parent_path());
+        return 0;
+    }
     if (!scaling.empty()) {
         fmt::print("scaling: {}D box, {}, {}, eta {}, {} steps x {}, {} thread(s)\n", dim, formulation, kernel, eta,
                    steps, repeat, threads.front());
         printHeader();
         for (int side : scaling) {
-            auto dir = bench::writeBoxCase(dim, side, formulation, eta, kernel);
+            auto dir = bench::writeBoxCase(dim, side, formulation, eta, kernel, physics);
             printResult(measure(dir, {RunSpec{threads.front(), -1}}, steps, repeat).front());
             std::filesystem::remove_all(dir.parent_path());
         }
         return 0;
     }
-    auto dir = bench::writeBoxCase(dim, perSide, formulation, eta, kernel);
-    fmt::print("{}D box, {} per side, {}, {}, eta {}, {} steps x {} repetitions (median)\n", dim, perSide, formulation,
-               kernel, eta, steps, repeat);
+    auto dir = bench::writeBoxCase(dim, perSide, formulation, eta, kernel, physics);
+    fmt::print("{}D box, {} per side, {}, {}, eta {}, {}, {} steps x {} repetitions (median)\n", dim, perSide,
+               formulation, kernel, eta, scene, steps, repeat);
     printHeader();
     std::vector<RunSpec> runs;
     const int cpus = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));

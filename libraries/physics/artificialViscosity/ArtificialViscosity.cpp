@@ -60,7 +60,6 @@ void ArtificialViscosity::prepare(StepContext& ctx) {
 void ArtificialViscosity::computeSwitches(StepContext& ctx) {
     if (!balsara_ && !switch_) return;
     Particles& p = ctx.particles;
-    const std::vector<double>& invH = ctx.invH();
     const double* m = p.scalar(field::mass);
     const double* rho = p.scalar(density_);
     const double* c = p.scalar(field::soundSpeed);
@@ -70,37 +69,43 @@ void ArtificialViscosity::computeSwitches(StepContext& ctx) {
     double* B = balsara_ ? p.scalar(field::balsara) : nullptr;
     const double* v[3] = {p.component(field::velocity, 0), p.component(field::velocity, 1),
                           p.component(field::velocity, 2)};
+    // One vectorised pass over the padded rows (sph/PairLoop.hpp): candidates beyond H_i have
+    // dW = 0 exactly and the pad (i itself) has v_ij = 0, so neither adds anything.
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
-        struct Acc { double div; double curl[3]; };
-        forEachPair<K, D, Acc>(
-            ctx, invH,
-            [&](Acc& acc, const Pair<D>& pr) {
-                // ∇·v_i = -(1/ρ_i) Σ m_j v_ij·∇W,  ∇×v_i = -(1/ρ_i) Σ m_j v_ij×∇W
-                const double w = m[pr.j] * pr.dWi;
-                acc.div -= w * pr.vdotdx;
-                if constexpr (D >= 2) {
-                    double vx = v[0][pr.i] - v[0][pr.j], vy = v[1][pr.i] - v[1][pr.j];
-                    acc.curl[2] -= w * (vx * pr.dx[1] - vy * pr.dx[0]);
-                    if constexpr (D == 3) {
-                        double vz = v[2][pr.i] - v[2][pr.j];
-                        acc.curl[0] -= w * (vy * pr.dx[2] - vz * pr.dx[1]);
-                        acc.curl[1] -= w * (vz * pr.dx[0] - vx * pr.dx[2]);
-                    }
+        forEachPaddedRow<K, D>(ctx, [&](std::size_t i, std::span<const std::uint32_t> row, const PairFrame& f) {
+            const double xi[3] = {f.x[0][i], f.x[1][i], f.x[2][i]};
+            const double vi[3] = {v[0][i], D > 1 ? v[1][i] : 0.0, D > 2 ? v[2][i] : 0.0};
+            const double invHi = f.iH[i], gni = f.gn[i];
+            const std::uint32_t* idx = row.data();
+            const std::size_t count = row.size();
+            // ∇·v_i = -(1/ρ_i) Σ m_j v_ij·∇W,  ∇×v_i = -(1/ρ_i) Σ m_j v_ij×∇W
+            double sd = 0, cx = 0, cy = 0, cz = 0;
+#pragma omp simd reduction(+ : sd, cx, cy, cz)
+            for (std::size_t s = 0; s < count; ++s) {
+                const std::uint32_t j = idx[s];
+                const Candidate q = candidate<K, D>(f, xi, invHi, gni, j);
+                const double w = m[j] * q.dWi;
+                const double vx = vi[0] - v[0][j];
+                const double vy = D > 1 ? vi[1] - v[1][j] : 0.0;
+                const double vz = D > 2 ? vi[2] - v[2][j] : 0.0;
+                sd -= w * (vx * q.dx[0] + vy * q.dx[1] + vz * q.dx[2]);
+                if constexpr (D >= 2) cz -= w * (vx * q.dx[1] - vy * q.dx[0]);
+                if constexpr (D == 3) {
+                    cx -= w * (vy * q.dx[2] - vz * q.dx[1]);
+                    cy -= w * (vz * q.dx[0] - vx * q.dx[2]);
                 }
-            },
-            [&](std::size_t i, const Acc& acc) {
-                const double inv = 1.0 / rho[i];
-                div[i] = acc.div * inv;
-                curl[i] = std::sqrt(acc.curl[0] * acc.curl[0] + acc.curl[1] * acc.curl[1] +
-                                    acc.curl[2] * acc.curl[2]) * inv;
-                if (B) {
-                    const double d = std::abs(div[i]);
-                    // Cold gas at rest (c = 0, no divergence, no curl) would give 0/0 = NaN, which
-                    // the watchdog rightly refuses; there is nothing to limit there: the switch is 1.
-                    const double den = d + curl[i] + 1e-4 * c[i] / h[i];
-                    B[i] = den > 0 ? d / den : 1.0;
-                }
-            });
+            }
+            const double inv = 1.0 / rho[i];
+            div[i] = sd * inv;
+            curl[i] = std::sqrt(cx * cx + cy * cy + cz * cz) * inv;
+            if (B) {
+                const double d = std::abs(div[i]);
+                // Cold gas at rest (c = 0, no divergence, no curl) would give 0/0 = NaN, which
+                // the watchdog rightly refuses; there is nothing to limit there: the switch is 1.
+                const double den = d + curl[i] + 1e-4 * c[i] / h[i];
+                B[i] = den > 0 ? d / den : 1.0;
+            }
+        });
     });
     if (switch_) switch_->advance(p, field::viscosityAlpha, div, ctx.time);
 }
