@@ -60,8 +60,8 @@ double largestDifference(const std::vector<double>& x, const std::vector<double>
 // The shear layers of the Kelvin-Helmholtz box at 32² with a converging flow across them, α = 1
 // with Balsara's switch, and the time-dependent α: the rates with the viscosity in the force loop
 // against those of its own pass, relative to what the viscosity adds (the rates with it less
-// those without it). Bound: 1e-12 of that (measured: 1.5e-13 for a and 4.3e-14 for du/dt at most,
-// about 2e-14 absolute, the round-off of the pressure and viscous sums together).
+// those without it). Bound: 1e-12 of that (measured: at most 7.8e-16 absolute in a and 8.9e-16 in
+// du/dt, 4e-15 of the viscous term: the round-off of the reordered sums).
 TEST(ViscosityForceLoop, SameRatesAsTheEffectsOwnPassToRoundOff) {
     for (const std::string formulation : {"standardSPH", "disph", "volume", "ydisph"}) {
         const Rates none = ratesOf(formulation, "", true);

@@ -118,18 +118,22 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, double* dive
                     // Only approaching pairs; beyond support the gradients are exact zeros. The
                     // expressions are the effect's own (w = v·r / r, not v·r times 1/r), so that
                     // each pair term is the same number; only the order of the sum differs.
-                    const bool approaching = vd < 0 && r2 > 0;
-                    const double wr = r2 > 0 ? vd / r : 0.0;
+                    // Every division is made for every candidate and the result selected, so that
+                    // the loop has no control flow and vectorises (the pad has r = 0 and v·r = 0).
+                    const bool approaching = (vd < 0) & (r2 > 0);
+                    const double wr = vd / (r2 > 0 ? r : 1.0);
                     const double vsig = ci + c[j] - beta * wr;
                     const double sw = 0.5 * (bI + balsara[j]);
                     const double aij = 0.5 * (alphaI + alpha[j]);
-                    const double Pi = approaching ? -0.5 * aij * sw * vsig * wr * 2.0 / (rhoI + rho[j]) : 0.0;
+                    const double PiAny = -0.5 * aij * sw * vsig * wr * 2.0 / (rhoI + rho[j]);
+                    const double Pi = approaching ? PiAny : 0.0;
                     const double mPig = m[j] * Pi * (0.5 * (dWi + dWj));
                     vx -= mPig * dx;
                     vy -= mPig * dy;
                     vz -= mPig * dz;
                     dU += 0.5 * mPig * vd;
-                    vsV = std::max(vsV, approaching && within ? vsig : 0.0);
+                    const double vsApproaching = approaching ? vsig : 0.0; // two selects: one with `&`
+                    vsV = std::max(vsV, within ? vsApproaching : 0.0);               // did not vectorise
                 }
             }
             const double invM = 1.0 / m[i];
