@@ -376,8 +376,8 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (!scaling.empty()) {
-        fmt::print("scaling: {}D box, {}, {}, eta {}, {} steps x {}, {} thread(s)\n", dim, formulation, kernel, eta,
-                   steps, repeat, threads.front());
+        fmt::print("scaling: {}D box, {}, {}, eta {}, {}, {} steps x {}, {} thread(s)\n", dim, formulation, kernel, eta,
+                   scene, steps, repeat, threads.front());
         printHeader();
         for (int side : scaling) {
             auto dir = bench::writeBoxCase(dim, side, formulation, eta, kernel, physics);
