@@ -1,6 +1,6 @@
 shizuku_test(test_exact
   SOURCES RiemannSolverTest.cpp RiemannWavesTest.cpp RiemannExactTest.cpp ErrorNormsTest.cpp
-    SedovTest.cpp GreshoHydrostaticTest.cpp
+    SedovTest.cpp GreshoHydrostaticTest.cpp PolytropeTest.cpp
   LIBS Shizuku::exact)
 
 # sphSample against the Gresho and hydrostatic-column solutions (radial and depth profiles), on
