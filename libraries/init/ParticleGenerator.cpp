@@ -3,6 +3,7 @@
 #include "core/FieldNames.hpp"
 #include "init/FieldExpression.hpp"
 #include "init/Shape.hpp"
+#include "eos/Materials.hpp"
 
 #include <fmt/format.h>
 
@@ -36,8 +37,9 @@ ParamList regionParams() {
         ParamSpec::real("particleMass", unset, "mass of each particle (the spacing follows from Density at the "
                                                "region's centre)").above(0),
         ParamSpec::word("lattice", "cubic", "the arrangement of the points", {"cubic", "hexagonal"}),
-        ParamSpec::requiredWord("material", "a material of constant/materials"),
-        ParamSpec::dict("fields", fieldsParams(), "the initial fields").require(),
+        // Required for a shape filled on the lattice; a body shape (equilibriumBody) sets both itself.
+        ParamSpec::word("material", "", "a material of constant/materials").absentMeans("required"),
+        ParamSpec::dict("fields", fieldsParams(), "the initial fields").absentMeans("required"),
     };
 }
 
@@ -147,6 +149,42 @@ Particles generateParticles(const Dictionary& initDict, int dim, const Materials
         const Params region(reg, regionParams(), fmt::format("region {}", r), {});
         const std::string name = region.given("name") ? region.word("name") : fmt::format("region{}", r);
         auto shape = shapeRegistry().create(reg.sub("shape"), dim);
+        if (auto body = shape->placeParticles(materials)) {
+            for (const char* key : {"material", "fields", "spacing", "particleMass", "lattice"}) {
+                if (reg.has(key)) {
+                    throw reg.error(key, fmt::format("the {} shape places its particles and sets their material and "
+                                                     "fields itself (its layers): remove '{}'", shape->describe(), key));
+                }
+            }
+            RegionSummary s{name, 0, 1e300, 1e300, 0};
+            for (const PlacedParticle& b : *body) {
+                bool taken = false;
+                for (const auto& e : earlier) taken = taken || e->contains(b.x);
+                if (taken) continue;
+                pos.push_back(b.x);
+                mass.push_back(b.mass);
+                rho.push_back(b.density);
+                P.push_back(b.pressure);
+                u.push_back(b.internalEnergy);
+                vel.push_back({0, 0, 0});
+                mat.push_back(b.material);
+                ++s.particles;
+                s.spacing = std::min(s.spacing, std::cbrt(b.mass / b.density));
+                s.massMin = std::min(s.massMin, b.mass);
+                s.massMax = std::max(s.massMax, b.mass);
+            }
+            if (s.particles == 0) throw reg.error("shape", "the body lies inside the regions before it: no particle left");
+            if (summary) summary->push_back(s);
+            earlier.push_back(std::move(shape));
+            continue;
+        }
+        for (const char* key : {"material", "fields"}) {
+            if (!reg.has(key)) {
+                throw reg.error(key, fmt::format("required parameter of region {} is missing ({})", r,
+                                                 key == std::string("material") ? "word: a material of constant/materials"
+                                                                                : "dictionary: the initial fields"));
+            }
+        }
         int material = materials.index(region.word("material"), reg, "material");
         const EquationOfState& eos = materials.eos(material);
         RegionFields fields = readFields(region, dim);

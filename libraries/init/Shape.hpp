@@ -4,9 +4,20 @@
 #include "core/Registry.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace shizuku {
+
+class Materials;
+
+// A particle that a body shape places itself, with its own material and fields.
+struct PlacedParticle {
+    std::array<double, 3> x;
+    double mass, density, pressure, internalEnergy;
+    int material;
+};
 
 class Shape {
 public:
@@ -18,6 +29,10 @@ public:
     // spacings per side, so periodic boxes tile without a seam).
     virtual bool fitsLattice() const { return false; }
     virtual std::string describe() const = 0;
+    // A body (equilibriumBody) places its own particles, each with its material and fields, instead
+    // of being filled on the region's lattice; its region then gives no material, fields, spacing,
+    // particleMass or lattice. Shapes filled on the lattice return nothing.
+    virtual std::optional<std::vector<PlacedParticle>> placeParticles(const Materials&) const { return std::nullopt; }
 };
 
 // Shapes are built knowing the dimension, to check the lengths of their coordinate lists.
