@@ -66,6 +66,8 @@ tutorial_quick(studyGresho studies/accuracyCost/gresho quick/study.csv quick/stu
 tutorial_quick(studySedov studies/accuracyCost/sedov quick/study.csv quick/study.md py:quick/study.png)
 tutorial_quick(individualTimeSteps studies/individualTimeSteps/sedov2D runs/itsLimiter/VTK/itsLimiter.pvd
   py:runs/results.md)
+# The n = 1 polytrope under selfGravity: Allrun -quick fails on an energy change over 1 % or a 90 % radius drift over 5 %.
+tutorial_quick(polytrope planets/polytrope quick/volume/VTK/volume.pvd quick/disph/VTK/disph.pvd "py:line:quick/polytrope.md:| disph | 2 |")
 
 # The applications' command lines: help text, plugin hints, the periodic-gravity warning, the
 # progress line.
