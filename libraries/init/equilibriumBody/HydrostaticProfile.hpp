@@ -68,7 +68,7 @@ public:
 struct Options {
     double relTol = 1e-12, absTolFraction = 1e-15; // dopri5 tolerances (abs: of the central values)
     long maxSteps = 1000000;
-    double maxRadiusInScaleLengths = 1e4;          // no surface by then: refused (e.g. an isothermal sphere)
+    double maxRadiusInScaleLengths = 1e3;          // no surface by then: refused (e.g. an isothermal sphere)
 };
 
 // The profile with central density rho_c and surface pressure P_s (>= 0).
