@@ -94,3 +94,6 @@ set_tests_properties(sphSolve_threads_option PROPERTIES LABELS "case" PASS_REGUL
 add_test(NAME selfGravity_collapse_conserves_energy
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_selfGravity.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tutorial-runs/selfGravity)
 set_tests_properties(selfGravity_collapse_conserves_energy PROPERTIES LABELS case PASS_REGULAR_EXPRESSION "selfGravity ok")
+# sphInit's equilibriumBody on the polytrope tutorial's case: the body it reports, and its refusals.
+add_test(NAME equilibriumBody_sphInit_builds_and_refuses COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_equilibriumBody.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/tutorials/planets/polytrope ${CMAKE_BINARY_DIR}/tutorial-runs/equilibriumBody)
+set_tests_properties(equilibriumBody_sphInit_builds_and_refuses PROPERTIES LABELS case PASS_REGULAR_EXPRESSION "equilibriumBody ok")
