@@ -226,3 +226,76 @@ TEST(EquilibriumBody, RefusesBadInput) {
     expectError(replaced(planet, "    shape:", "    material: iron\n    shape:"), 3, "regions[0].material",
                 "remove 'material'");
 }
+
+// An EOS that ignores u (polytropic, P = K rho^2): rho(P) from the EOS alone, u = 0; the same
+// n = 1 star as the adiabat of the ideal gas.
+TEST(EquilibriumBody, PolytropicEosLayer) {
+    const Materials poly = Materials::fromDictionary(
+        Dictionary::fromString("poly:\n  eos: {type: polytropic, K: 0.6366197723675814, gamma: 2}\n", "constant/materials"));
+    Particles p = generate(R"(regions:
+  - shape: {type: equilibriumBody, centre: [1, 2, 3], centralDensity: 0.7853981633974483, particles: 1000,
+            layers: [{material: poly}]}
+)", 3, nullptr, poly);
+    ASSERT_EQ(p.size(), 1000u);
+    double total = 0, rMax = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto x = pos(p, i);
+        const double r = std::hypot(x[0] - 1, x[1] - 2, x[2] - 3), rho = p.scalar(field::density)[i];
+        total += p.scalar(field::mass)[i];
+        rMax = std::max(rMax, r);
+        EXPECT_EQ(p.scalar(field::internalEnergy)[i], 0.0);
+        EXPECT_NEAR(p.scalar(field::pressure)[i], K1 * rho * rho, 1e-12);
+        const double xi = pi * std::max(r, 1e-9);
+        EXPECT_NEAR(rho / (pi / 4), std::sin(xi) / xi, 1e-6) << r;
+    }
+    EXPECT_NEAR(total, 1.0, 1e-8);
+    EXPECT_LT(rMax, 1.0);
+    // u given for an EOS that ignores it is refused.
+    expectError(R"(regions:
+  - shape: {type: equilibriumBody, centre: [0, 0, 0], centralDensity: 1, particles: 100,
+            layers: [{material: poly, InternalEnergy: 1}]}
+)", 3, "regions[0].shape.layers[0].InternalEnergy", "does not depend on u", poly);
+}
+
+// A surface pressure above 0: the granite body ends where P falls to it, not at P = 0.
+TEST(EquilibriumBody, SurfacePressure) {
+    const Materials materials = planetMaterials();
+    const auto& granite = materials.eos(1);
+    hydrostatic::Layer rock{"granite", [&](double P) { return granite.densityFromPressure(P, 1e5); },
+                            [&](double rho) { return granite.pressure(rho, 1e5); }};
+    const double G = 6.674e-11;
+    const auto free = hydrostatic::integrate({rock}, G, 3000, 0.0);
+    const auto held = hydrostatic::integrate({rock}, G, 3000, 1e8);
+    EXPECT_NEAR(held.pressureAt(held.radius), 1e8, 1e-6 * 1e8);
+    EXPECT_LT(held.radius, free.radius);
+    EXPECT_GT(held.layers[0].rho.back(), free.layers[0].rho.back()); // denser at the higher surface pressure
+}
+
+// Regression for the region keys that a body made optional: a lattice region without `material`
+// or `fields` is still refused, naming the key.
+TEST(EquilibriumBody, LatticeRegionsStillNeedMaterialAndFields) {
+    expectError("regions:\n  - shape: {type: sphere, centre: [0, 0, 0], radius: 1}\n    spacing: 0.5\n"
+                "    fields: {Density: 1, InternalEnergy: 1}\n", 3, "regions[0].material", "required parameter of region 0",
+                gasMaterials());
+    expectError("regions:\n  - shape: {type: sphere, centre: [0, 0, 0], radius: 1}\n    spacing: 0.5\n"
+                "    material: gas\n", 3, "regions[0].fields", "required parameter of region 0", gasMaterials());
+}
+
+// A barotrope with no density at some pressure the integration meets: a ProfileError naming the
+// layer and the EOS's reason (equilibriumBody turns it into an InputError at the layer's material).
+TEST(EquilibriumBody, NoDensityAtAPressureNamesTheLayer) {
+    hydrostatic::Layer core = n1Layer(), broken = n1Layer();
+    core.outerRadius = 0.5; // P(0.5) = K (rho_c 2/pi)^2 = 0.159
+    broken.density = [](double P) {
+        if (P < 0.2) throw RunError("this EOS has no density below P = 0.2");
+        return std::sqrt(P / K1);
+    };
+    try {
+        hydrostatic::integrate({core, broken}, 1.0, pi / 4, 0.0);
+        FAIL() << "no error";
+    } catch (const hydrostatic::ProfileError& e) {
+        EXPECT_EQ(e.layer, 1);
+        EXPECT_NE(std::string(e.what()).find("no density at the pressure 0.159"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("this EOS has no density below P = 0.2"), std::string::npos) << e.what();
+    }
+}
