@@ -14,7 +14,7 @@ log=$log_dir/apt.log
 # for the .deb's dependencies. git: the revision that -version prints.
 build_packages=(build-essential cmake ninja-build pkg-config git dpkg-dev
   libeigen3-dev libvtk9-dev libyaml-cpp-dev libfmt-dev libspdlog-dev
-  libgtest-dev libbenchmark-dev libcli11-dev libmuparser-dev
+  libgtest-dev libbenchmark-dev libcli11-dev libmuparser-dev libboost-dev
   python3 python3-matplotlib python3-numpy python3-venv python3-pip python3-setuptools)
 
 sudo_cmd=()
