@@ -185,8 +185,10 @@ Profile integrate(const std::vector<Layer>& layers, double G, double centralDens
                 }
             }
         } catch (const RunError& e) {
-            throw ProfileError(li, fmt::format("no density at a pressure the integration met (r = {:g}): {}", r * s.L,
-                                               e.what()));
+            throw ProfileError(li, fmt::format("no density at a pressure the integration met (r = {:g}): {} (an EOS "
+                                               "with a pressure floor has none below it: give a surfacePressure "
+                                               "above the floor)",
+                                               r * s.L, e.what()));
         }
         if (event.kind == Event::surface) {
             if (l + 1 < layers.size()) {
