@@ -23,6 +23,17 @@ double EquationOfState::adiabaticIndex(double rho, double u) const {
     return rho * c * c / p;
 }
 
+bool EquationOfState::zeroPressureAtReference() const {
+    return !dependsOnEnergy() && pressure(referenceDensity(), uMin()) <= 0;
+}
+
+std::optional<double> EquationOfState::tensionBelowReference(double fraction) const {
+    if (dependsOnEnergy()) return std::nullopt;
+    const double p = pressure(fraction * referenceDensity(), uMin());
+    if (p < 0) return p;
+    return std::nullopt;
+}
+
 double EquationOfState::pressureDensityDerivative(double rho, double u) const {
     const double step = 1e-6 * rho;
     return (pressure(rho + step, u) - pressure(rho - step, u)) / (2 * step);

@@ -49,6 +49,15 @@ public:
     // otherwise (also for a constant Γ = ρc²/P that is not of this form, e.g. polytropic).
     // DISPH needs it: its pressure is (γ-1) q with q = Σ m u W.
     virtual std::optional<double> constantGamma() const { return std::nullopt; }
+    // A liquid's properties at a free surface, derived from the contract above (so a plugin EOS
+    // has them without declaring anything). Both hold only for a barotropic model (P independent
+    // of u), whose pressure at rest is fixed by the density alone.
+    // Whether the pressure at the reference density is 0 or below (tait, linear: P(ρ0) = 0): a
+    // free surface of such a liquid is a region where P falls to 0.
+    bool zeroPressureAtReference() const;
+    // The pressure at `fraction` of the reference density where it is negative (the model pulls,
+    // e.g. tait without noTension: B (0.6^γ - 1) at 0.6 ρ0), none where it is not.
+    std::optional<double> tensionBelowReference(double fraction) const;
 
     // One line for the start-up log, e.g. "idealGas (gamma = 1.4)".
     virtual std::string describe() const = 0;

@@ -12,6 +12,7 @@
 #include "formulations/ydisph/PressureCorrection.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +51,31 @@ void YDISPH::declareFields(Particles& p) const {
     p.addScalar(crossField, false);
     if (settings_.alpha != 1) p.addScalar(zField, false);
     if (settings_.massDensityForViscosity) p.addScalar(field::massDensity, false);
+}
+
+// A liquid (P = 0 at ρ0) at a free surface: p = Σ Y W falls to the floor there, where Γ = ρc²/p
+// reaches ρ0 c0² / floor, and Y = pV changes by its own size in 1 / (Γ |∇·v|): the time step's
+// limit on the fall of Y follows it down. Not refused: the same liquid runs where it has no free
+// surface (periodic, compressed) or where ρ0 c0² / floor is moderate (the note's column).
+std::string YDISPH::materialsLimitation(const Materials& materials) const {
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+        const EquationOfState& eos = materials.eos(m);
+        if (!eos.zeroPressureAtReference()) continue;
+        const double rho0 = eos.referenceDensity();
+        const double c0 = eos.soundSpeed(rho0, eos.uMin());
+        const double floor = settings_.pressureFloor;
+        const std::string atSurface =
+            floor > 0 ? fmt::format("p = sum Y W falls to the pressure floor {:g}, where Gamma = rho c^2 / p reaches "
+                                    "rho0 c0^2 / floor = {:.3g}, and the time step follows Y = pV down to about "
+                                    "floor / (rho0 c0^2 |div v|), orders of magnitude below the CFL step",
+                                    floor, rho0 * c0 * c0 / floor)
+                      : std::string("P reaches 0 and the run stops at the first such particle (no pressureFloor)");
+        spdlog::warn("system/sphSchemes 'formulation': ydisph with material '{}' ({}): P = 0 at rho0, so at a free "
+                     "surface {}: Y-DISPH divides by p and cannot represent P -> 0. For a liquid with a free surface "
+                     "use formulation volume (libraries/formulations/ydisph/README.md, \"Free surfaces\")",
+                     materials[m].name, eos.describe(), atSurface);
+    }
+    return "";
 }
 
 std::vector<EvolvedField> YDISPH::evolvedFields() const {

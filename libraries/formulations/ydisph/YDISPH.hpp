@@ -24,6 +24,9 @@ public:
     std::string name() const override { return "ydisph"; }
     std::string describe() const override;
     void declareFields(Particles& p) const override;
+    // Accepts every EOS; warns (once, at start-up and with -validate) for a liquid whose P is 0 at
+    // its reference density: at a free surface its time step collapses (README, "Free surfaces").
+    std::string materialsLimitation(const Materials& materials) const override;
     void start(StepContext& ctx) override;
     void resume(StepContext& ctx) override { lastTime_ = ctx.time; }
     const double* smoothingWeights(const StepContext& ctx) override;
