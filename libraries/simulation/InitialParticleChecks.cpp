@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <string>
 
 namespace shizuku {
 
@@ -25,7 +26,8 @@ constexpr Floor floors[] = {
 };
 } // namespace
 
-void checkInitialParticles(const std::filesystem::path& file, const Particles& p) {
+void checkInitialParticles(const std::filesystem::path& file, const Particles& p,
+                           const std::vector<char>& energyChecked) {
     const std::size_t n = p.size();
     if (n == 0) {
         throw InputError(file.string(), 0, "", "holds no particles: a run needs at least one (run sphInit on the case)");
@@ -49,7 +51,13 @@ void checkInitialParticles(const std::filesystem::path& file, const Particles& p
     for (const Floor& floor : floors) {
         if (!p.has(floor.field)) continue;
         const double* x = p.scalar(floor.field);
+        // u of a material whose EOS ignores it is only an account of work and heat (Watchdog.hpp).
+        const bool perMaterial = floor.field == std::string(field::internalEnergy) && !energyChecked.empty();
         for (std::size_t i = 0; i < n; ++i) {
+            if (perMaterial) {
+                const auto m = static_cast<std::size_t>(p.materials()[i]);
+                if (m < energyChecked.size() && energyChecked[m] == 0) continue;
+            }
             if (floor.open ? !(x[i] > floor.min) : !(x[i] >= floor.min)) {
                 fail(floor.field, i, fmt::format("{} = {:g}: {}", floor.field, x[i], floor.why));
             }

@@ -6,13 +6,16 @@
 #include "core/Particles.hpp"
 
 #include <filesystem>
+#include <vector>
 
 namespace shizuku {
 
 // Throws InputError(file, 0, field, reason) naming the first particle (its id and index) and the
 // field that is wrong: no particles at all; a position or any given field not finite; a mass not
 // positive; an internal energy below zero; a density or smoothing length below zero (zero means
-// "not given": the run computes them).
-void checkInitialParticles(const std::filesystem::path& file, const Particles& p);
+// "not given": the run computes them). `energyChecked` (Watchdog.hpp's energyCheckedMaterials)
+// limits the internal-energy check to the materials whose EOS reads u; empty: every material.
+void checkInitialParticles(const std::filesystem::path& file, const Particles& p,
+                           const std::vector<char>& energyChecked = {});
 
 } // namespace shizuku

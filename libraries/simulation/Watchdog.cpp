@@ -121,8 +121,14 @@ template <class Bad> std::size_t firstWhere(std::size_t begin, std::size_t end, 
 }
 } // namespace
 
+std::vector<char> energyCheckedMaterials(const Materials& materials) {
+    std::vector<char> checked(materials.size());
+    for (std::size_t m = 0; m < materials.size(); ++m) checked[m] = materials.eos(m).dependsOnEnergy() ? 1 : 0;
+    return checked;
+}
+
 void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_t step, double time,
-                    const char* stage, const fs::path& crashDir) {
+                    const char* stage, const fs::path& crashDir, const std::vector<char>& energyChecked) {
     const std::size_t n = p.size();
     // Every field must be finite: evolved variables (u, V, Y), their rates, accelerations, the
     // state (ρ, P, c) and the formulation's scratch alike. A NaN anywhere spreads within a step.
@@ -141,7 +147,18 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
     const double* h = p.scalar(field::smoothingLength);
     const double* u = p.scalar(field::internalEnergy);
     const double* c = p.has(field::soundSpeed) ? p.scalar(field::soundSpeed) : nullptr;
-    auto unphysical = [=](std::size_t i) { return !(rho[i] > 0) || !(h[i] > 0) || u[i] < 0 || (c && c[i] < 0); };
+    // u < 0 only where the material's EOS reads u; no list (or every material listed): everywhere,
+    // without the per-particle look-up.
+    const bool everyMaterial = std::all_of(energyChecked.begin(), energyChecked.end(), [](char x) { return x != 0; });
+    const char* checked = everyMaterial ? nullptr : energyChecked.data();
+    const std::size_t nChecked = energyChecked.size();
+    const std::int32_t* mat = p.materials().data();
+    auto negativeEnergy = [=](std::size_t i) {
+        return u[i] < 0 && (!checked || (static_cast<std::size_t>(mat[i]) < nChecked && checked[mat[i]] != 0));
+    };
+    auto unphysical = [=](std::size_t i) {
+        return !(rho[i] > 0) || !(h[i] > 0) || negativeEnergy(i) || (c && c[i] < 0);
+    };
     // One parallel region for the whole check (it runs twice a step: one region per column cost
     // more in thread wake-ups than the scan itself). Each thread scans its own contiguous range
     // of every column (firstWhere); the first bad index per column is a min over threads, so the
@@ -176,7 +193,7 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
         bad = odd;
         why = !(rho[odd] > 0) ? "non-positive density"
               : !(h[odd] > 0) ? "non-positive smoothing length"
-              : u[odd] < 0    ? "negative internal energy"
+              : negativeEnergy(odd) ? "negative internal energy"
                               : "negative sound speed";
     }
     if (bad == none) return;

@@ -1,1 +1,1 @@
-shizuku_test(test_simulation SOURCES EtaEstimateTest.cpp PointInterpolationTest.cpp LIBS Shizuku::simulation)
+shizuku_test(test_simulation SOURCES EtaEstimateTest.cpp PointInterpolationTest.cpp WatchdogEnergyTest.cpp LIBS Shizuku::simulation)
