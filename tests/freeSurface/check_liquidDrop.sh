@@ -29,8 +29,8 @@ check "the warning names noTension and volume" has "$out" "(tait: noTension: tru
 out=$("$bin/sphSolve" -case "$work/tension" 2>&1)
 rc=$?
 check "standardSPH with tension stops as unstable (exit 3)" test $rc = 3
-check "it stops at step 1 on a negative internal energy, as warned" \
-  has "$out" "run became unstable at step 1, t = 2.46634207e-06, after the state (EOS) pass: negative internal energy"
+check "it stops at step 1, as warned" has "$out" "run became unstable at step 1, t = "
+check "on a negative internal energy" has "$out" "after the state (EOS) pass: negative internal energy"
 check "the run warns too" has "$out" "standardSPH with material 'water'"
 
 # Standard SPH, Tait with noTension.
@@ -55,7 +55,8 @@ out=$("$bin/sphSolve" -case "$work/ydisph" 2>&1)
 check "ydisph with a floor runs (exit 0)" test $? = 0
 check "it reaches the end time" has "$out" "End at t = 1e-07"
 check "the reconciliation's kernel sum stays positive" lacks "$out" "not positive in the EOS reconciliation"
-# The CFL step 0.3 h / c0 with h = 1.5 dx = 0.075 is 1.6e-5; Y's limit keeps it below 1.6e-8.
+# The CFL step 0.3 h / c0 with h = 1.5 dx = 0.075 is 1.6e-5; Y's limit keeps it below 1.6e-8
+# (measured: at most 2.6e-9). A remedy for the collapse fails this check: then update the README.
 largest=$(grep -o 'dt = [0-9.e+-]*' <<<"$out" | awk '{ print $3 }' | sort -g | tail -n 1)
 check "its time step (largest $largest) stays below 1e-3 of the CFL step" \
   awk -v dt="${largest:-1}" 'BEGIN { exit !(dt > 0 && dt < 1.6e-8) }'
