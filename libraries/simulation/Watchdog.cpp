@@ -156,7 +156,9 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
     auto negativeEnergy = [=](std::size_t i) {
         return u[i] < 0 && (!checked || (static_cast<std::size_t>(mat[i]) < nChecked && checked[mat[i]] != 0));
     };
-    auto unphysical = [=](std::size_t i) {
+    // Two scans, so that the usual one (every material) has no material look-up in its loop.
+    auto unphysical = [=](std::size_t i) { return !(rho[i] > 0) || !(h[i] > 0) || u[i] < 0 || (c && c[i] < 0); };
+    auto unphysicalPerMaterial = [=](std::size_t i) {
         return !(rho[i] > 0) || !(h[i] > 0) || negativeEnergy(i) || (c && c[i] < 0);
     };
     // One parallel region for the whole check (it runs twice a step: one region per column cost
@@ -175,7 +177,7 @@ void checkParticles(const Particles& p, const NeighbourList& pairs, std::uint64_
             const double* x = columns[col];
             mine[col] = firstWhere(begin, end, [x](std::size_t i) { return !std::isfinite(x[i]); });
         }
-        mine[nColumns] = firstWhere(begin, end, unphysical);
+        mine[nColumns] = checked ? firstWhere(begin, end, unphysicalPerMaterial) : firstWhere(begin, end, unphysical);
 #pragma omp critical(shizukuWatchdog)
         for (std::size_t col = 0; col <= nColumns; ++col) firstBad[col] = std::min(firstBad[col], mine[col]);
     }
