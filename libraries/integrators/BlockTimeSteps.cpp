@@ -118,7 +118,7 @@ void BlockTimeSteps::synchronised(Evaluator& evaluator, const TimeStepSettings& 
     Particles& p = evaluator.particles();
     const std::size_t n = p.size();
     double* L = p.scalar(limitField);
-    const TimestepCriteria criteria(p, settings, evaluator.evolved());
+    const TimestepCriteria criteria(p, settings, evaluator.evolved(), evaluator.energyLimitedMaterials());
     const double effect = evaluator.effectLimit();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) L[i] = std::min(criteria(i), effect);
@@ -284,7 +284,7 @@ void BlockTimeSteps::reassign(Evaluator& evaluator, const std::vector<EvolvedFie
     double* begin = p.scalar(beginField);
     double* end = p.scalar(endField);
     const double* active = p.scalar(field::timeStepActive);
-    const TimestepCriteria criteria(p, settings, evaluator.evolved());
+    const TimestepCriteria criteria(p, settings, evaluator.evolved(), evaluator.energyLimitedMaterials());
     const double effect = evaluator.effectLimit();
     // The coarsest bin whose steps may start at this tick.
     const int coarsest = depth - std::countr_zero(static_cast<std::uint64_t>(now_));

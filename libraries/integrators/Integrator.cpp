@@ -41,18 +41,20 @@ TimeStepSettings TimeStepSettings::fromParams(const Params& p) {
 }
 
 TimestepCriteria::TimestepCriteria(const Particles& p, const TimeStepSettings& s,
-                                   const std::vector<EvolvedField>& evolved)
+                                   const std::vector<EvolvedField>& evolved, const std::vector<char>& energyLimited)
     : s_(s), dim_(p.dim()), h_(p.scalar(field::smoothingLength)), vs_(p.scalar(field::signalVelocity)),
       u_(p.scalar(field::internalEnergy)), du_(p.scalar(field::energyRate)),
       a_{p.component(field::acceleration, 0), p.component(field::acceleration, 1), p.component(field::acceleration, 2)},
+      material_(p.materials().data()), energyLimited_(energyLimited.empty() ? nullptr : energyLimited.data()),
       cap_(s.maxDeltaT > 0 ? s.maxDeltaT : std::numeric_limits<double>::infinity()) {
     for (const auto& e : evolved) {
         if (e.positive) positive_.emplace_back(p.scalar(e.value), p.scalar(e.rate));
     }
 }
 
-double stableTimestep(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved) {
-    const TimestepCriteria criteria(p, s, evolved);
+double stableTimestep(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved,
+                      const std::vector<char>& energyLimited) {
+    const TimestepCriteria criteria(p, s, evolved, energyLimited);
     double dt = s.maxDeltaT > 0 ? s.maxDeltaT : std::numeric_limits<double>::infinity();
     const std::size_t n = p.size();
 #pragma omp parallel for reduction(min : dt) schedule(static)
@@ -62,7 +64,8 @@ double stableTimestep(const Particles& p, const TimeStepSettings& s, const std::
 
 StepTaken GlobalStepIntegrator::advance(Evaluator& evaluator, Clock& clock, double until) {
     Particles& p = evaluator.particles();
-    double dt = std::min(stableTimestep(p, timeStep(), evaluator.evolved()), evaluator.effectLimit());
+    double dt = std::min(stableTimestep(p, timeStep(), evaluator.evolved(), evaluator.energyLimitedMaterials()),
+                         evaluator.effectLimit());
     evaluator.checkStep(dt);
     StepTaken s{dt, dt};
     // Land exactly on `until` instead of overshooting it by a sliver.

@@ -91,13 +91,18 @@ IntegratorRegistry& integratorRegistry();
 class TimestepCriteria {
 public:
     // `evolved`: the formulation's evolved fields; those marked positive are limited as well.
-    TimestepCriteria(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved);
+    // `energyLimited` (Evaluator::energyLimitedMaterials): per material, whether the energy
+    // criterion applies (its EOS reads u); empty: every material.
+    TimestepCriteria(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved,
+                     const std::vector<char>& energyLimited = {});
     double operator()(std::size_t i) const {
         double a2 = 0;
         for (int k = 0; k < dim_; ++k) a2 += a_[k][i] * a_[k][i];
         double t = vs_[i] > 0 ? s_.cfl * h_[i] / vs_[i] : std::numeric_limits<double>::infinity();
         if (a2 > 0) t = std::min(t, s_.acceleration * std::sqrt(h_[i] / std::sqrt(a2)));
-        if (du_[i] < 0 && u_[i] > 0) t = std::min(t, s_.energy * u_[i] / -du_[i]);
+        if (du_[i] < 0 && u_[i] > 0 && (!energyLimited_ || energyLimited_[material_[i]])) {
+            t = std::min(t, s_.energy * u_[i] / -du_[i]);
+        }
         for (const auto& [x, dx] : positive_) {
             if (dx[i] < 0 && x[i] > 0) t = std::min(t, s_.volume * x[i] / -dx[i]);
         }
@@ -109,11 +114,14 @@ private:
     int dim_;
     const double *h_, *vs_, *u_, *du_;
     const double* a_[3];
+    const int* material_;
+    const char* energyLimited_; // null: every material
     std::vector<std::pair<const double*, const double*>> positive_; // value, rate
     double cap_;
 };
 
 // The step every particle allows, min over particles (CFL, acceleration and energy criteria).
-double stableTimestep(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved);
+double stableTimestep(const Particles& p, const TimeStepSettings& s, const std::vector<EvolvedField>& evolved,
+                      const std::vector<char>& energyLimited = {});
 
 } // namespace shizuku

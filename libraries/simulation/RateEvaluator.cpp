@@ -11,7 +11,8 @@ namespace shizuku {
 
 RateEvaluator::RateEvaluator(Pipeline& pipeline, Particles& particles, StageTimers& timers, const Clock& clock,
                              std::filesystem::path crashDir)
-    : pipeline_(pipeline), particles_(particles), timers_(timers), clock_(clock), crashDir_(std::move(crashDir)) {}
+    : pipeline_(pipeline), particles_(particles), timers_(timers), clock_(clock), crashDir_(std::move(crashDir)),
+      energyChecked_(energyCheckedMaterials(pipeline.materials())) {}
 
 double RateEvaluator::supportRatio() const { return pipeline_.kernel().supportRatio(pipeline_.dim()); }
 
@@ -148,7 +149,7 @@ void RateEvaluator::computeRates(bool partial, bool startup) {
     }
     {
         ScopedStage t(timers_, "watchdog"); // ρ, P, c, h of the state pass, before any force uses them
-        checkParticles(particles_, pairs_, clock_.steps, time_, "the state (EOS) pass", crashDir_);
+        checkParticles(particles_, pairs_, clock_.steps, time_, "the state (EOS) pass", crashDir_, energyChecked_);
     }
     for (std::size_t e = 0; e < effects.size(); ++e) {
         ScopedStage t(timers_, "effect " + names[e]);
@@ -188,7 +189,7 @@ void RateEvaluator::computeRates(bool partial, bool startup) {
     ++evaluations_;
     particleUpdates_ += partial ? active_.size() : particles_.size();
     ScopedStage t(timers_, "watchdog");
-    checkParticles(particles_, pairs_, clock_.steps, time_, "the rate evaluation", crashDir_);
+    checkParticles(particles_, pairs_, clock_.steps, time_, "the rate evaluation", crashDir_, energyChecked_);
 }
 
 } // namespace shizuku

@@ -31,6 +31,7 @@ public:
     const NeighbourList& pairs() const override { return pairs_; }
     double supportRatio() const override;
     const std::vector<EvolvedField>& evolved() const override { return pipeline_.evolved(); }
+    const std::vector<char>& energyLimitedMaterials() const override { return energyChecked_; }
 
     // The start of a run at `time`: the start-up evaluation (StepContext::startup), the
     // formulation's start(), and an evaluation of the state it made.
@@ -73,6 +74,7 @@ private:
     NeighbourSearch search_;
     const NeighbourList& pairs_ = search_.candidates(); // what every pass iterates over
     KernelFrame frame_; // made after each h solve
+    std::vector<char> energyChecked_; // per material: its EOS reads u (Watchdog.hpp's energyCheckedMaterials)
     bool rebuildNeighbours_ = true;
     double time_ = 0; // of the state last evaluated
     std::vector<std::uint32_t> active_; // the active real particles, in index order

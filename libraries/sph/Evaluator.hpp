@@ -47,6 +47,13 @@ public:
     virtual double supportRatio() const = 0;
     // The formulation's evolved fields (besides position, velocity and internal energy).
     virtual const std::vector<EvolvedField>& evolved() const = 0;
+    // Per material: whether u limits the step (its EOS reads u). For a barotropic liquid u is only
+    // the account of the work -P dV and may pass through zero: no criterion on it. Empty: every
+    // material.
+    virtual const std::vector<char>& energyLimitedMaterials() const {
+        static const std::vector<char> every;
+        return every;
+    }
 };
 
 } // namespace shizuku

@@ -2,8 +2,8 @@
 # Standard SPH and Y-DISPH with a stiff liquid (Tait, c0 = 1400) at a free surface (issue #17
 # item 3), on a small water drop (cases/liquidDrop):
 # - standardSPH with tension: warned at start-up (-validate too) with the reason and the remedy,
-#   and the run stops at step 1 on a negative internal energy, as the warning says; with
-#   noTension: true no warning, and it runs;
+#   and the run goes on although u of the surface particles falls below 0 (barotropic: u is not
+#   checked); with noTension: true no warning, and it runs;
 # - ydisph with a pressure floor: warned with Gamma = rho0 c0^2 / floor; it runs (the
 #   reconciliation's kernel sum stays positive), with a time step below 1e-3 of the CFL step, as
 #   its README says; ydisph with an ideal gas is not warned about.
@@ -28,9 +28,9 @@ check "the warning gives the tension there and the remedies" has "$out" "gives P
 check "the warning names noTension and volume" has "$out" "(tait: noTension: true) or use formulation volume"
 out=$("$bin/sphSolve" -case "$work/tension" 2>&1)
 rc=$?
-check "standardSPH with tension stops as unstable (exit 3)" test $rc = 3
-check "it stops at step 1, as warned" has "$out" "run became unstable at step 1, t = "
-check "on a negative internal energy" has "$out" "after the state (EOS) pass: negative internal energy"
+check "standardSPH with tension runs: a barotropic material's u is not checked (exit 0)" test $rc = 0
+check "it reaches the end time" has "$out" "End at t = 2e-05"
+check "no stop on a negative internal energy" lacks "$out" "negative internal energy"
 check "the run warns too" has "$out" "standardSPH with material 'water'"
 
 # Standard SPH, Tait with noTension.

@@ -26,9 +26,8 @@ void StandardSPH::declareFields(Particles& p) const {
 }
 
 // At a free surface the summation density of a particle whose kernel is half empty is about
-// 0.6 ρ0. An EOS with tension turns that into a large negative P; the work -P dV then drives u
-// below 0 within the first steps and the watchdog stops the run. Not refused: the same EOS is
-// right in a closed or periodic domain, where no kernel is half empty.
+// 0.6 ρ0. An EOS with tension turns that into a large negative P that pulls the surface inward.
+// Not refused: the same EOS is right in a closed or periodic domain, where no kernel is half empty.
 std::string StandardSPH::materialsLimitation(const Materials& materials) const {
     const double surfaceDensity = 0.6; // of ρ0: Σ m W of a particle on a flat free surface
     for (std::size_t m = 0; m < materials.size(); ++m) {
@@ -37,8 +36,8 @@ std::string StandardSPH::materialsLimitation(const Materials& materials) const {
         if (!tension) continue;
         spdlog::warn("system/sphSchemes 'formulation': standardSPH with material '{}' ({}): at a free surface the "
                      "summation density sum m W falls to about {:g} rho0 (half the kernel is empty), where this EOS "
-                     "gives P = {:.3g} (tension): the surface is pulled inward and the work -P dV drives the "
-                     "internal energy below 0 within the first steps, which stops the run. For a free surface give "
+                     "gives P = {:.3g} (tension): the surface is pulled inward by a tension a free liquid surface does "
+                     "not have, and the time step falls as it contracts. For a free surface give "
                      "the EOS no tension (tait: noTension: true) or use formulation volume "
                      "(libraries/formulations/standardSPH/README.md, \"Free surfaces\")",
                      materials[m].name, eos.describe(), surfaceDensity, *tension);
