@@ -64,6 +64,7 @@ tutorial_quick(kelvinHelmholtz instability/kelvinHelmholtz runs/volume_32/VTK/vo
 tutorial_quick(studySod studies/accuracyCost/sod quick/study.csv quick/study.md py:quick/study.png)
 tutorial_quick(studyGresho studies/accuracyCost/gresho quick/study.csv quick/study.md py:quick/study.png)
 tutorial_quick(studySedov studies/accuracyCost/sedov quick/study.csv quick/study.md py:quick/study.png)
+tutorial_quick(studySelfGravityTheta studies/selfGravityTheta quick/study.csv quick/study.md py:quick/study.png)
 tutorial_quick(individualTimeSteps studies/individualTimeSteps/sedov2D runs/itsLimiter/VTK/itsLimiter.pvd
   py:runs/results.md)
 # The n = 1 polytrope under selfGravity: Allrun -quick fails on an energy change over 1 % or a 90 % radius drift over 5 %.
