@@ -70,7 +70,7 @@ private:
     double pressureOf(double s) const { return std::max(s, settings_.pressureFloor); }
 
     YDISPHSettings settings_;
-    double lastTime_ = 0; // time of the last evaluated state (afterUpdate's context lags a step)
+    double lastTime_ = 0; // time of the last evaluated state, for messages
     std::vector<double> gamma_;    // Γ_i of the last state
     std::vector<double> divScale_; // (∇·v)_i = -S_i * divScale_i
     std::vector<double> divSum_;   // S_i
