@@ -8,9 +8,12 @@ with the free-surface pressure p = p_c (1 - x²/a² - y²/b²) gives, in x and y
     -dA/dt + A² = 2 p_c / (rho a²),    dA/dt + A² = 2 p_c / (rho b²),
 hence
     dA/dt = A² (a² - b²) / (a² + b²),    p_c = rho A² a² b² / (a² + b²).
-The three ODEs are integrated with the classical 4th-order Runge-Kutta method.
+The three ODEs are integrated with the classical 4th-order Runge-Kutta method. Two invariants
+that the integration does not impose check it: the area, a b = 1, and the kinetic energy,
+rho pi a b A² (a² + b²) / 8 (the pressure does no work: incompressible, p = 0 on the surface).
 
     ellipticalDropExact.py [END_TIME [STEPS]]   prints t, a, b, A, p_c as CSV
+    ellipticalDropExact.py --check [END_TIME]   exits 1 unless both invariants hold to 1e-9
 """
 import sys
 
@@ -49,7 +52,26 @@ def at(solution, t):
     return tuple((1 - w) * p + w * q for p, q in zip(solution[k][1:], solution[k + 1][1:]))
 
 
+def invariantErrors(solution):
+    """Largest relative drift of the area a b and of A² (a² + b²) (the kinetic energy over area)."""
+    t0, a0, b0, A0 = solution[0]
+    energy0 = A0 * A0 * (a0 * a0 + b0 * b0)
+    area = max(abs(a * b / (a0 * b0) - 1) for _, a, b, _ in solution)
+    energy = max(abs(A * A * (a * a + b * b) / energy0 - 1) for _, a, b, A in solution)
+    return area, energy
+
+
+def check(endTime):
+    area, energy = invariantErrors(solve(endTime))
+    print(f"exact drop to t = {endTime:g}: area a b drifts by {area:.1e}, kinetic energy by {energy:.1e}")
+    if max(area, energy) > 1e-9:
+        sys.exit("the exact drop's invariants drift by more than 1e-9: the ODE or its integration is wrong")
+
+
 def main():
+    if sys.argv[1:2] == ["--check"]:
+        check(float(sys.argv[2]) if len(sys.argv) > 2 else 0.0076)
+        return
     endTime = float(sys.argv[1]) if len(sys.argv) > 1 else 0.0076
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 76
     print("t,a,b,A,pCentre")
