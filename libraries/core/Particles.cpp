@@ -16,45 +16,53 @@ Particles::Particles(int dim) : dim_(dim) {
 void Particles::resize(std::size_t n) {
     clearGhosts();
     nReal_ = n;
-    for (auto& [name, f] : fields_) {
+    for (auto& f : fields_) {
         for (int k = 0; k < f.components(); ++k) f.data[k].resize(n, 0.0);
     }
     id_.resize(n, 0);
     material_.resize(n, 0);
 }
 
-void Particles::addScalar(const std::string& name, bool write) {
-    auto [it, inserted] = fields_.try_emplace(name);
-    Field& f = it->second;
+Field& Particles::declare(const std::string& name, bool vector, bool write) {
+    auto [it, inserted] = byName_.try_emplace(name, fields_.size());
     if (inserted) {
+        Field f;
         f.name = name;
-        f.vector = false;
-        f.data[0].assign(total(), 0.0);
-    } else if (f.vector) {
-        throw std::logic_error(fmt::format("field '{}' declared both as scalar and vector", name));
+        f.vector = vector;
+        for (int k = 0; k < f.components(); ++k) f.data[k].assign(total(), 0.0);
+        fields_.push_back(std::move(f));
+    }
+    Field& f = fields_[it->second];
+    if (f.vector != vector) {
+        throw std::logic_error(fmt::format("field '{}' declared both as {} and {}", name, vector ? "vector" : "scalar",
+                                           vector ? "scalar" : "vector"));
     }
     f.write = f.write || write;
+    return f;
 }
 
-void Particles::addVector(const std::string& name, bool write) {
-    auto [it, inserted] = fields_.try_emplace(name);
-    Field& f = it->second;
-    if (inserted) {
-        f.name = name;
-        f.vector = true;
-        for (auto& c : f.data) c.assign(total(), 0.0);
-    } else if (!f.vector) {
-        throw std::logic_error(fmt::format("field '{}' declared both as vector and scalar", name));
-    }
-    f.write = f.write || write;
+void Particles::addScalar(const std::string& name, bool write) { declare(name, false, write); }
+
+void Particles::addVector(const std::string& name, bool write) { declare(name, true, write); }
+
+ScalarHandle Particles::scalarHandle(const std::string& name) const {
+    const Field& f = field(name);
+    if (f.vector) throw std::logic_error(fmt::format("particle field '{}' is a vector, not a scalar", name));
+    return ScalarHandle{byName_.at(name)};
+}
+
+VectorHandle Particles::vectorHandle(const std::string& name) const {
+    const Field& f = field(name);
+    if (!f.vector) throw std::logic_error(fmt::format("particle field '{}' is a scalar, not a vector", name));
+    return VectorHandle{byName_.at(name)};
 }
 
 Field& Particles::field(const std::string& name) {
-    auto it = fields_.find(name);
-    if (it == fields_.end()) {
+    auto it = byName_.find(name);
+    if (it == byName_.end()) {
         throw std::logic_error(fmt::format("particle field '{}' was used but never declared", name));
     }
-    return it->second;
+    return fields_[it->second];
 }
 
 const Field& Particles::field(const std::string& name) const {
@@ -70,27 +78,27 @@ const double* Particles::component(const std::string& name, int k) const {
 
 std::vector<std::string> Particles::fieldNames() const {
     std::vector<std::string> out;
-    for (const auto& [n, f] : fields_) out.push_back(n);
+    for (const auto& [n, index] : byName_) out.push_back(n);
     return out;
 }
 
 std::size_t Particles::bytesPerParticle() const {
     std::size_t b = sizeof(std::int64_t) + sizeof(std::int32_t);
-    for (const auto& [n, f] : fields_) b += sizeof(double) * f.components();
+    for (const auto& f : fields_) b += sizeof(double) * f.components();
     return b;
 }
 
 std::size_t Particles::bytes() const {
     std::size_t b = id_.capacity() * sizeof(std::int64_t) + material_.capacity() * sizeof(std::int32_t) +
                     ghostOwner_.capacity() * sizeof(std::size_t) + ghostShift_.capacity() * sizeof(std::array<double, 3>);
-    for (const auto& [n, f] : fields_) {
+    for (const auto& f : fields_) {
         for (int k = 0; k < f.components(); ++k) b += f.data[k].capacity() * sizeof(double);
     }
     return b;
 }
 
 void Particles::reserve(std::size_t slots) {
-    for (auto& [name, f] : fields_) {
+    for (auto& f : fields_) {
         for (int k = 0; k < f.components(); ++k) f.data[k].reserve(slots);
     }
     id_.reserve(slots);
@@ -103,7 +111,7 @@ void Particles::reserve(std::size_t slots) {
 
 void Particles::clearGhosts() {
     if (ghostOwner_.empty()) return;
-    for (auto& [name, f] : fields_) {
+    for (auto& f : fields_) {
         for (int k = 0; k < f.components(); ++k) f.data[k].resize(nReal_);
     }
     id_.resize(nReal_);
@@ -118,13 +126,13 @@ std::size_t Particles::addGhost(std::size_t owner, const std::array<double, 3>& 
         throw std::logic_error(fmt::format("ghost of particle {} requested, but there are only {}", owner, index));
     }
     const std::size_t source = owner; // may itself be a ghost (corner images)
-    for (auto& [name, f] : fields_) {
+    for (auto& f : fields_) {
         for (int k = 0; k < f.components(); ++k) {
             const double value = f.data[k][source];
             f.data[k].push_back(value);
         }
     }
-    Field& pos = fields_.at(field::position);
+    Field& pos = field(field::position);
     for (int k = 0; k < dim_; ++k) pos.data[k][index] += shift[k];
     const std::int64_t sourceId = id_[source];
     const std::int32_t sourceMaterial = material_[source];
@@ -183,7 +191,7 @@ void Particles::permute(const std::vector<std::size_t>& order) {
     }
     clearGhosts();
     std::vector<double> tmp(nReal_);
-    for (auto& [name, f] : fields_) {
+    for (auto& f : fields_) {
         for (int k = 0; k < f.components(); ++k) {
             std::vector<double>& d = f.data[k];
             for (std::size_t i = 0; i < nReal_; ++i) tmp[i] = d[order[i]];

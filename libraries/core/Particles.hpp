@@ -19,6 +19,17 @@ struct Field {
     int components() const { return vector ? 3 : 1; }
 };
 
+// A field resolved once by name (Particles::scalarHandle, vectorHandle): its index among the
+// declared fields, typed by its kind. Valid for the particles that gave it and for copies of them,
+// through resizes, re-sorts and ghosts (fields are never removed), so a model resolves its fields
+// once instead of looking a name up at every pass.
+struct ScalarHandle {
+    std::size_t index = static_cast<std::size_t>(-1);
+};
+struct VectorHandle {
+    std::size_t index = static_cast<std::size_t>(-1);
+};
+
 class Particles {
 public:
     explicit Particles(int dim = 1);
@@ -34,7 +45,14 @@ public:
     // Declare a field (idempotent; `write` is or-ed, so any model can ask for output).
     void addScalar(const std::string& name, bool write = false);
     void addVector(const std::string& name, bool write = false);
-    bool has(const std::string& name) const { return fields_.count(name) > 0; }
+    bool has(const std::string& name) const { return byName_.count(name) > 0; }
+    // Throws std::logic_error for a field never declared or of the other kind.
+    ScalarHandle scalarHandle(const std::string& name) const;
+    VectorHandle vectorHandle(const std::string& name) const;
+    double* scalar(ScalarHandle h) { return fields_[h.index].data[0].data(); }
+    const double* scalar(ScalarHandle h) const { return fields_[h.index].data[0].data(); }
+    double* component(VectorHandle h, int k) { return fields_[h.index].data[k].data(); }
+    const double* component(VectorHandle h, int k) const { return fields_[h.index].data[k].data(); }
 
     double* scalar(const std::string& name);
     const double* scalar(const std::string& name) const;
@@ -70,7 +88,9 @@ public:
 private:
     int dim_;
     std::size_t nReal_ = 0;
-    std::map<std::string, Field> fields_;
+    std::vector<Field> fields_;                  // in declaration order: a handle's index
+    std::map<std::string, std::size_t> byName_;  // name -> index, in name order (fieldNames())
+    Field& declare(const std::string& name, bool vector, bool write);
     std::vector<std::int64_t> id_;
     std::vector<std::int32_t> material_;
     std::vector<std::size_t> ghostOwner_;

@@ -11,6 +11,7 @@
 #include <cfloat>
 #include <cmath>
 #include <queue>
+#include <utility>
 
 namespace shizuku {
 
@@ -96,7 +97,8 @@ std::string BlockTimeSteps::describe() const {
                            : std::string(", no limiter"));
 }
 
-void BlockTimeSteps::declareFields(Particles& p) const {
+void BlockTimeSteps::declareFields(Particles& p, leapfrog::KickFields kicks) {
+    kicks_ = std::move(kicks);
     p.addScalar(field::timeBin, true);
     p.addScalar(beginField);
     p.addScalar(endField);
@@ -195,7 +197,6 @@ double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until,
     using namespace leapfrog;
     Particles& p = evaluator.particles();
     const int D = p.dim();
-    const auto all = scalars(evaluator.evolved());
     if (!inCycle_) startCycle(evaluator, clock.time, until);
     std::size_t n = p.size();
     double* begin = p.scalar(beginField);
@@ -204,7 +205,7 @@ double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until,
     const double* bin = p.scalar(field::timeBin);
     const double now = static_cast<double>(now_);
     // Opening half kicks of the particles whose step starts now: v_{1/2} = v + Δt_i/2 a.
-    for (const Kick& k : kicks(p, all, true)) {
+    for (const Kick& k : kicks(p, kicks_, true)) {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             if (begin[i] != now) continue;
@@ -233,7 +234,7 @@ double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until,
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) x[i] += dtSub * vh[i];
     }
-    for (const Kick& k : kicks(p, all, false)) {
+    for (const Kick& k : kicks(p, kicks_, false)) {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             const double dt = stepLength(begin[i], end[i]);
@@ -250,7 +251,7 @@ double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until,
     begin = p.scalar(beginField);
     end = p.scalar(endField);
     active = p.scalar(field::timeStepActive);
-    for (const Kick& k : kicks(p, all, false)) {
+    for (const Kick& k : kicks(p, kicks_, false)) {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             if (active[i] == 0) continue;
@@ -271,13 +272,12 @@ double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until,
             if (active[i] != 0) touched_.push_back(static_cast<std::uint32_t>(i));
         }
     } else {
-        reassign(evaluator, all, criteria);
+        reassign(evaluator, criteria);
     }
     return dtSub;
 }
 
-void BlockTimeSteps::reassign(Evaluator& evaluator, const std::vector<EvolvedField>& all,
-                              const TimeStepSettings& settings) {
+void BlockTimeSteps::reassign(Evaluator& evaluator, const TimeStepSettings& settings) {
     Particles& p = evaluator.particles();
     const std::size_t n = p.size();
     double* binField = p.scalar(field::timeBin);
@@ -346,7 +346,7 @@ void BlockTimeSteps::reassign(Evaluator& evaluator, const std::vector<EvolvedFie
     }
     double nextEnd = static_cast<double>(cycleTicks);
     for (std::size_t i = 0; i < n; ++i) nextEnd = std::min(nextEnd, end[i]);
-    const std::vector<leapfrog::Kick> halves = leapfrog::kicks(p, all, true); // target: the half-step values
+    const std::vector<leapfrog::Kick> halves = leapfrog::kicks(p, kicks_, true); // target: the half-step values
     // Woken particles end their step at the next sub-step boundary; their opening half kick was
     // for the longer step: take back the difference, (Δt_old - Δt_new)/2 times the rates.
     // Their predicted v and u are unchanged by this (v_{1/2} + (t - t_mid) a is v_0 + (t - t_0) a).

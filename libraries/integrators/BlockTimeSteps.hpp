@@ -31,6 +31,7 @@
 #include "sph/Evaluator.hpp"
 #include "sph/StepContext.hpp"
 #include "integrators/Integrator.hpp"
+#include "integrators/LeapfrogFields.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -63,7 +64,8 @@ public:
     const BlockTimeStepSettings& settings() const { return settings_; }
     std::string describe() const;
 
-    void declareFields(Particles& p) const;
+    // Declares the bins' fields; `kicks`: the leapfrog's arrays (leapfrog::declareHalfFields).
+    void declareFields(Particles& p, leapfrog::KickFields kicks);
 
     // After an evaluation of every particle at a synchronised time (the start of the run): the
     // step each particle allows under `criteria` and the effects' limit, limited (a), for the
@@ -101,13 +103,14 @@ public:
 
 private:
     void startCycle(Evaluator& evaluator, double time, double until);
-    void reassign(Evaluator& evaluator, const std::vector<EvolvedField>& all, const TimeStepSettings& criteria);
+    void reassign(Evaluator& evaluator, const TimeStepSettings& criteria);
     // Simulated time between two ticks of this cycle: exact for whole bins, top 2^(depth-k) 2^-depth.
     double stepLength(double begin, double end) const { return tick_ * (end - begin); }
     void setTop(double top);
     int ratioLevels() const;
 
     BlockTimeStepSettings settings_;
+    leapfrog::KickFields kicks_; // the arrays of the half kicks, resolved in declareFields
     bool inCycle_ = false;
     double t0_ = 0;          // time at the cycle's start
     double top_ = 0;         // Δt_max of the cycle

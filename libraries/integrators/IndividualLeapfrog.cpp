@@ -9,8 +9,7 @@ std::string IndividualLeapfrog::describe() const {
 }
 
 void IndividualLeapfrog::declareFields(Particles& p, const std::vector<EvolvedField>& evolved) {
-    leapfrog::declareHalfFields(p, evolved);
-    blocks_.declareFields(p);
+    blocks_.declareFields(p, leapfrog::declareHalfFields(p, evolved));
 }
 
 StepTaken IndividualLeapfrog::advance(Evaluator& evaluator, Clock& clock, double until) {

@@ -16,8 +16,6 @@ namespace shizuku {
 
 namespace {
 
-using leapfrog::halfName;
-using leapfrog::halfVelocity;
 
 class Leapfrog final : public GlobalStepIntegrator {
 public:
@@ -27,15 +25,13 @@ public:
     int evaluationsPerStep() const override { return 1; }
 
     void declareFields(Particles& p, const std::vector<EvolvedField>& evolved) override {
-        leapfrog::declareHalfFields(p, evolved);
+        kickFields_ = leapfrog::declareHalfFields(p, evolved);
     }
 
 private:
     void step(Evaluator& evaluator, double t, double dt) override {
         Particles& p = evaluator.particles();
-        const std::vector<EvolvedField>& evolved = evaluator.evolved();
         const int D = p.dim();
-        auto scalars = leapfrog::scalars(evolved);
         const std::size_t n = p.size();
         // Kick to t + dt/2, drift to t + dt and predict the end-of-step values for the rates,
         // fused per array (the first D kicks are the velocity components, which also drift):
@@ -43,7 +39,7 @@ private:
         // half step, not one per array: each region wakes the threads, which costs more than these
         // loops' work at a few 10⁴ particles per thread. The loops touch disjoint arrays, so they
         // need no barrier between them (nowait).
-        const std::vector<leapfrog::Kick> opening = leapfrog::kicks(p, scalars, true);
+        const std::vector<leapfrog::Kick> opening = leapfrog::kicks(p, kickFields_, true);
         double* x[3] = {};
         for (int k = 0; k < D; ++k) x[k] = p.component(field::position, k);
 #pragma omp parallel
@@ -62,7 +58,7 @@ private:
         }
         evaluator.evaluate(t + dt); // may re-sort the particles: the closing kicks fetch their arrays again
         const std::size_t m = p.size();
-        const std::vector<leapfrog::Kick> closing = leapfrog::kicks(p, scalars, false);
+        const std::vector<leapfrog::Kick> closing = leapfrog::kicks(p, kickFields_, false);
 #pragma omp parallel
         {
             for (const leapfrog::Kick& k : closing) {
@@ -71,6 +67,8 @@ private:
             }
         }
     }
+
+    leapfrog::KickFields kickFields_; // resolved in declareFields
 };
 
 ParamList leapfrogParams() {

@@ -24,15 +24,32 @@ inline std::vector<EvolvedField> scalars(const std::vector<EvolvedField>& evolve
     return all;
 }
 
-// The half-step fields: v_{1/2}, u_{1/2} and one per evolved field.
-inline void declareHalfFields(Particles& p, const std::vector<EvolvedField>& evolved) {
+// The arrays the kicks read and write, resolved once when the fields are declared: the velocity,
+// its half-step value and the acceleration; then for u and each evolved field its value, half-step
+// value and rate.
+struct KickFields {
+    VectorHandle velocity, halfVelocity, acceleration;
+    struct Scalar {
+        ScalarHandle value, half, rate;
+    };
+    std::vector<Scalar> scalars;
+};
+
+// Declares the half-step fields (v_{1/2}, u_{1/2} and one per evolved field) and resolves the
+// arrays of the kicks (the formulation has declared the others).
+inline KickFields declareHalfFields(Particles& p, const std::vector<EvolvedField>& evolved) {
     p.addVector(halfVelocity);
     p.addScalar(halfName(field::internalEnergy));
     for (const auto& e : evolved) p.addScalar(halfName(e.value));
+    KickFields f{p.vectorHandle(field::velocity), p.vectorHandle(halfVelocity), p.vectorHandle(field::acceleration), {}};
+    for (const auto& e : scalars(evolved)) {
+        f.scalars.push_back({p.scalarHandle(e.value), p.scalarHandle(halfName(e.value)), p.scalarHandle(e.rate)});
+    }
+    return f;
 }
 
 // The arrays of a leapfrog kick, target = source + w rate: the velocity components (first, in
-// order) and every scalar of `all` (u, the evolved fields). Opening: the half-step values from
+// order) and every scalar of `f` (u, the evolved fields). Opening: the half-step values from
 // the current ones; otherwise the current values from the half-step ones.
 struct Kick {
     double* target;
@@ -40,17 +57,17 @@ struct Kick {
     const double* rate;
 };
 
-inline std::vector<Kick> kicks(Particles& p, const std::vector<EvolvedField>& all, bool opening) {
+inline std::vector<Kick> kicks(Particles& p, const KickFields& f, bool opening) {
     std::vector<Kick> out;
     for (int k = 0; k < p.dim(); ++k) {
-        double* v = p.component(field::velocity, k);
-        double* vh = p.component(halfVelocity, k);
-        out.push_back({opening ? vh : v, opening ? v : vh, p.component(field::acceleration, k)});
+        double* v = p.component(f.velocity, k);
+        double* vh = p.component(f.halfVelocity, k);
+        out.push_back({opening ? vh : v, opening ? v : vh, p.component(f.acceleration, k)});
     }
-    for (const auto& e : all) {
-        double* y = p.scalar(e.value);
-        double* yh = p.scalar(halfName(e.value));
-        out.push_back({opening ? yh : y, opening ? y : yh, p.scalar(e.rate)});
+    for (const auto& s : f.scalars) {
+        double* y = p.scalar(s.value);
+        double* yh = p.scalar(s.half);
+        out.push_back({opening ? yh : y, opening ? y : yh, p.scalar(s.rate)});
     }
     return out;
 }

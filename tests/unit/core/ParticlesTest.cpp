@@ -263,3 +263,34 @@ TEST(Particles, AddGhostOfAMissingParticleIsALogicError) {
     EXPECT_THROW(p.addGhost(3, {1, 0, 0}), std::logic_error);
     EXPECT_EQ(p.total(), 3u);
 }
+
+// A handle resolved once names the same array as the name does, through everything that moves
+// the data: fields added later, resizes, ghosts, re-sorts, and in a copy of the particles.
+TEST(Particles, HandlesResolvedOnceFollowTheFieldThroughResizeGhostsPermuteAndCopies) {
+    Particles p(2);
+    p.addScalar("A");
+    p.addVector("V");
+    const ScalarHandle a = p.scalarHandle("A");
+    const VectorHandle v = p.vectorHandle("V");
+    p.resize(3);
+    for (std::size_t i = 0; i < 3; ++i) {
+        p.scalar("A")[i] = 10.0 + i;
+        p.component("V", 1)[i] = 20.0 + i;
+    }
+    p.addScalar("B"); // a later field does not move the earlier ones' handles
+    EXPECT_EQ(p.scalar(a), p.scalar("A"));
+    EXPECT_EQ(p.component(v, 1), p.component("V", 1));
+    p.addGhost(1, {0.5, 0, 0});
+    EXPECT_EQ(p.scalar(a)[3], 11.0);
+    p.permute({2, 0, 1});
+    EXPECT_EQ(p.scalar(a)[0], 12.0);
+    EXPECT_EQ(p.component(v, 1)[2], 21.0);
+    const Particles copy = p;
+    EXPECT_EQ(copy.scalar(a), copy.scalar("A"));
+    EXPECT_NE(copy.scalar(a), p.scalar(a));
+    EXPECT_THROW(p.vectorHandle("A"), std::logic_error);
+    EXPECT_THROW(p.scalarHandle("V"), std::logic_error);
+    EXPECT_THROW(p.scalarHandle("Nothing"), std::logic_error);
+    const std::vector<std::string> names{"A", "B", "Position", "V"};
+    EXPECT_EQ(p.fieldNames(), names) << "names stay in name order (checkpoints and VTK depend on it)";
+}
