@@ -73,7 +73,7 @@ void Simulation::readInitialParticles() {
                                          particles_.ids()[i], m, pipeline_.materials().size(), pipeline_.materials().size() - 1));
         }
     }
-    checkInitialParticles(file, particles_, energyCheckedMaterials(pipeline_.materials()));
+    checkInitialParticles(file, particles_, evaluator_.energyLimitedMaterials());
     if (!std::isfinite(data.time) || data.time > pipeline_.control().endTime) {
         throw InputError(file.string(), 0, "TimeValue",
                          fmt::format("the initial particles are at t = {:g}, {} endTime {:g} of system/controlDict: "

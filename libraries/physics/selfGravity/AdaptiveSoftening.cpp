@@ -20,8 +20,7 @@ struct Vector3 {
 void softeningCoefficients(const StepContext& ctx, const SoftenedGravity& soft, std::vector<double>& A) {
     const Particles& p = ctx.particles;
     const double gamma = ctx.supportRatio();
-    std::vector<double> invH;
-    computeInverseSupport(ctx.particles, gamma, invH);
+    const std::vector<double>& invH = ctx.invH(); // the evaluation's kernel frame
     A.assign(p.total(), 0.0); // ghosts (none in the isolated domains selfGravity accepts) add nothing
     const double* m = p.scalar(field::mass);
     const double* h = p.scalar(field::smoothingLength);
@@ -57,8 +56,7 @@ void addSofteningTerms(StepContext& ctx, const std::vector<double>& A, double G)
     const double* m = p.scalar(field::mass);
     double* a[3] = {p.component(field::acceleration, 0), p.component(field::acceleration, 1),
                     p.component(field::acceleration, 2)};
-    std::vector<double> invH;
-    computeInverseSupport(p, ctx.supportRatio(), invH);
+    const std::vector<double>& invH = ctx.invH();
     withKernel(ctx.kernel, 3, [&]<class K, int D>() {
         if constexpr (D == 3) {
             forEachPair<K, 3, Vector3>(

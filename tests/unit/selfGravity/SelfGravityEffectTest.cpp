@@ -6,6 +6,7 @@
 #include "core/Error.hpp"
 #include "core/FieldNames.hpp"
 #include "physics/Effect.hpp"
+#include "sph/KernelFrame.hpp"
 
 #include "neighbours/NeighbourSearch.hpp"
 #include "neighbours/SmoothingLength.hpp"
@@ -84,6 +85,9 @@ TEST(SelfGravityEffect, AddsTreeForcesToTheActiveParticlesAndReportsTheirPotenti
     NeighbourList pairs;
     Materials materials;
     StepContext ctx{p, pairs, kernel, materials};
+    KernelFrame frame; // what an evaluation gives its passes
+    frame.update(p, kernel);
+    ctx.frame = &frame;
     std::vector<std::uint32_t> active;
     for (std::uint32_t i = 0; i < b.size(); i += 3) active.push_back(i);
     ctx.active = &active;
@@ -141,6 +145,9 @@ Evaluation evaluate(const Body& b, const std::string& entry) {
     EXPECT_EQ(report.unconverged, 0u);
     Materials materials;
     StepContext ctx{p, search.candidates(), kernel, materials};
+    KernelFrame frame;
+    frame.update(p, kernel);
+    ctx.frame = &frame;
     auto effect = makeEffect(entry);
     effect->addRates(ctx);
     Evaluation e;
