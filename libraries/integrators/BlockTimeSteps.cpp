@@ -208,7 +208,6 @@ void BlockTimeSteps::startCycle(Evaluator& evaluator, double time, double until)
 double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until, const TimeStepSettings& criteria) {
     using namespace leapfrog;
     Particles& p = evaluator.particles();
-    const int D = p.dim();
     if (!inCycle_) startCycle(evaluator, clock.time, until);
     std::size_t n = p.size();
     double* begin = p.scalar(beginField);
@@ -243,27 +242,12 @@ double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until,
     }
     // Every particle of every process active: a global step's evaluation.
     const bool all = evaluator.minAcrossRanks(counts[activeCount] == static_cast<double>(n) ? 1.0 : 0.0) == 1.0;
-    // Drift everyone. Predict v, u and the evolved fields of the particles whose step goes on,
-    // v = v_{1/2} + (t - t_mid) a, for their active neighbours; those at the end of their step get
-    // v = v_{1/2} + Δt_i/2 a, as in the global leapfrog.
-    for (int k = 0; k < D; ++k) {
-        double* x = p.component(field::position, k);
-        const double* vh = p.component(halfVelocity, k);
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) x[i] += dtSub * vh[i];
-    }
-    for (const Kick& k : kicks(p, kicks_, false)) {
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            const double dt = stepLength(begin[i], end[i]);
-            if (active[i] != 0) {
-                k.target[i] = k.source[i] + 0.5 * dt * k.rate[i];
-            } else {
-                k.target[i] = k.source[i] + (stepLength(begin[i], nextEnd) - 0.5 * dt) * k.rate[i];
-            }
-        }
-    }
-    evaluator.evaluate(tEnd, all ? EvaluationSet::all : EvaluationSet::active);
+    // Drift everyone (driftSlots): the real particles, and in a distributed run the remote ghosts
+    // on the processes that hold them, so that the halo sends only what something else wrote.
+    const EvaluationSet set = all ? EvaluationSet::all : EvaluationSet::active;
+    evaluator.drift([&](std::size_t first, std::size_t last, bool positions) { driftSlots(p, first, last, nextEnd, positions); },
+                    driftedFields(evaluator.evolved()), set);
+    evaluator.evaluate(tEnd, set);
     // Rates may have re-sorted the particles: fetch every pointer again. Closing half kicks.
     n = p.size();
     begin = p.scalar(beginField);
@@ -293,6 +277,38 @@ double BlockTimeSteps::advance(Evaluator& evaluator, Clock& clock, double until,
     }
     summary(evaluator, counts);
     return dtSub;
+}
+
+void BlockTimeSteps::driftSlots(Particles& p, std::size_t first, std::size_t last, double nextEnd, bool positions) const {
+    using namespace leapfrog;
+    const double now = static_cast<double>(now_);
+    const double dtSub = stepLength(now, nextEnd);
+    const double* begin = p.scalar(beginField);
+    const double* end = p.scalar(endField);
+    const double* active = p.scalar(field::timeStepActive);
+    for (int k = 0; positions && k < p.dim(); ++k) {
+        double* x = p.component(field::position, k);
+        const double* vh = p.component(halfVelocity, k);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = first; i < last; ++i) x[i] += dtSub * vh[i];
+    }
+    for (const Kick& k : kicks(p, kicks_, false)) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = first; i < last; ++i) {
+            const double dt = stepLength(begin[i], end[i]);
+            if (active[i] != 0) {
+                k.target[i] = k.source[i] + 0.5 * dt * k.rate[i];
+            } else {
+                k.target[i] = k.source[i] + (stepLength(begin[i], nextEnd) - 0.5 * dt) * k.rate[i];
+            }
+        }
+    }
+}
+
+std::vector<std::string> BlockTimeSteps::driftedFields(const std::vector<EvolvedField>& evolved) {
+    std::vector<std::string> names{field::position, field::velocity};
+    for (const EvolvedField& e : leapfrog::scalars(evolved)) names.push_back(e.value);
+    return names;
 }
 
 void BlockTimeSteps::summary(Evaluator& evaluator, std::vector<double>& counts) {

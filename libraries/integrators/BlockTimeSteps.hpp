@@ -106,6 +106,14 @@ private:
     void startCycle(Evaluator& evaluator, double time, double until);
     // The new bins of the active particles, the limiter; returns this process's wakes.
     std::uint64_t reassign(Evaluator& evaluator, const TimeStepSettings& criteria);
+    // The drift of a sub-step ending at tick `nextEnd`, on the slots [first, last) (real particles
+    // or remote ghosts, whose fields are their owners'; the same arithmetic on the same values
+    // gives the same bits): x += δt v_{1/2} (with `positions`), and v, u and the evolved fields
+    // predicted, v = v_{1/2} + (t - t_mid) a for a step that goes on, v_{1/2} + Δt_i/2 a for one that
+    // ends now (as in the global leapfrog).
+    void driftSlots(Particles& p, std::size_t first, std::size_t last, double nextEnd, bool positions) const;
+    // The fields driftSlots writes.
+    static std::vector<std::string> driftedFields(const std::vector<EvolvedField>& evolved);
     // The sub-step's counters (`counts`, laid out as below) summed over every process, added to the
     // run's; the bins' histogram over every process for the log.
     void summary(Evaluator& evaluator, std::vector<double>& counts);

@@ -72,6 +72,8 @@ std::uint64_t imageKey(std::uint64_t ownerKey, const std::array<double, 3>& shif
     return (mask << 61) | (serialIndexOf(ownerKey) << 3) | sides;
 }
 
+bool isImageKey(std::uint64_t key) { return (key >> 61) != 0; }
+
 DistributedSearch::DistributedSearch(const Communicator& comm, double imbalanceThreshold)
     : comm_(comm), decomposition_(imbalanceThreshold) {}
 

@@ -22,6 +22,7 @@
 #include "parallel/HaloChanges.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,15 @@ public:
         remember_ = remember;
         changesOnly_ = remember && changesOnly;
     }
+
+    // Individual time steps, right after an exchange of every field: applies `drift` (slots
+    // [first, last), with positions or without) to the remote ghosts, as every process applied it
+    // to its own particles, and remembers the owners' drifted values of `written` as sent, so
+    // that the next exchanges send them only where something else changed them. A remote ghost
+    // that is a periodic image is drifted without its position (the owner's image is its
+    // particle's drifted position plus the shift), which the next exchange sends.
+    void driftRemoteGhosts(Particles& p, const std::function<void(std::size_t, std::size_t, bool)>& drift,
+                           const std::vector<std::string>& written);
 
     // Per-slot values (indexed like p's slots) along the halo, for individual time steps
     // (RemoteGhostValues.cpp): each remote ghost's entry becomes its owner's; or each remote
@@ -89,5 +99,6 @@ private:
 std::uint64_t realKey(std::uint64_t serialIndex);
 std::uint64_t serialIndexOf(std::uint64_t key);
 std::uint64_t imageKey(std::uint64_t ownerKey, const std::array<double, 3>& shift, int dim);
+bool isImageKey(std::uint64_t key);
 
 } // namespace shizuku::parallel

@@ -2,6 +2,8 @@
 
 #include "parallel/DistributedSearch.hpp"
 
+#include "core/FieldNames.hpp"
+
 #include <bit>
 #include <cstring>
 
@@ -26,6 +28,30 @@ void HaloChanges::remember(const Particles& p, const std::vector<std::string>& n
             for (std::size_t q = 0; q < sendTo.size(); ++q) {
                 sent[q].resize(sendTo[q].size());
                 for (std::size_t k = 0; k < sendTo[q].size(); ++k) sent[q][k] = f.data[c][sendTo[q][k]];
+            }
+        }
+    }
+}
+
+void HaloChanges::drifted(const Particles& p, const std::vector<std::string>& names, const std::string& position,
+                          const std::vector<std::vector<std::uint32_t>>& sendTo) {
+    const std::size_t n = p.size();
+    for (const auto& name : names) {
+        const Field& f = p.field(name);
+        const bool moves = name == position;
+        for (int c = 0; c < f.components(); ++c) {
+            auto& toAll = sent_[name][static_cast<std::size_t>(c)];
+            for (std::size_t q = 0; q < sendTo.size() && q < toAll.size(); ++q) {
+                std::vector<double>& sent = toAll[q];
+                if (sent.size() != sendTo[q].size()) continue; // unknown: the next exchange sends all
+                for (std::size_t k = 0; k < sent.size(); ++k) {
+                    const std::size_t s = sendTo[q][k];
+                    if (s < n) {
+                        sent[k] = f.data[c][s];
+                    } else if (!moves) {
+                        sent[k] = f.data[c][p.ghostOwner(s)]; // the image's copy of its particle's value
+                    }
+                }
             }
         }
     }
@@ -88,6 +114,20 @@ void DistributedSearch::exchangeChanges(Particles& p, const std::vector<std::str
         if (count > 0) HaloChanges::decode(p, names, first, count, got[q]);
         first += count;
     }
+}
+
+void DistributedSearch::driftRemoteGhosts(Particles& p, const std::function<void(std::size_t, std::size_t, bool)>& drift,
+                                          const std::vector<std::string>& written) {
+    // Runs of remote ghosts that are copies of real particles or periodic images, in slot order.
+    const std::size_t last = recvFirst_ + recvTotal_;
+    for (std::size_t first = recvFirst_; first < last;) {
+        const bool image = isImageKey(keys_[first]);
+        std::size_t end = first + 1;
+        while (end < last && isImageKey(keys_[end]) == image) ++end;
+        drift(first, end, !image);
+        first = end;
+    }
+    if (remember_) sent_.drifted(p, written, field::position, sendTo_);
 }
 
 } // namespace shizuku::parallel

@@ -25,6 +25,12 @@ public:
     // After a whole send of `names`: remembers what was sent.
     void remember(const Particles& p, const std::vector<std::string>& names,
                   const std::vector<std::vector<std::uint32_t>>& sendTo);
+    // After the receivers drifted their remote ghosts as the owners drifted their particles
+    // (DistributedSearch::driftRemoteGhosts): remembers as sent the owners' values of `names`,
+    // `position` only for the slots that are real particles (a periodic image's moves with its
+    // owner's and is sent). Components never sent since the halo build stay so.
+    void drifted(const Particles& p, const std::vector<std::string>& names, const std::string& position,
+                 const std::vector<std::vector<std::uint32_t>>& sendTo);
     // The changes of `names` since the last send to rank q, appended to `out`, and remembered.
     void encode(const Particles& p, const std::vector<std::string>& names, int q,
                 const std::vector<std::uint32_t>& slots, std::vector<char>& out);

@@ -89,6 +89,20 @@ void RateEvaluator::collectActive() {
     }
 }
 
+void RateEvaluator::drift(const SlotDrift& drift, const std::vector<std::string>& written, EvaluationSet next) {
+    if (!dist_ || next == EvaluationSet::all) {
+        drift(0, particles_.size(), true);
+        return;
+    }
+    // The remote ghosts get what their owners wrote since the last exchange (the kicks, the bins,
+    // the rates), the periodic images first as refresh() sends them; then everyone drifts alike.
+    particles_.updateGhosts(particles_.fieldNames());
+    dist_->exchange(particles_, particles_.fieldNames());
+    drift(0, particles_.size(), true);
+    dist_->driftRemoteGhosts(particles_, drift, written);
+    haloInStep_ = true;
+}
+
 void RateEvaluator::sumAcrossRanks(std::vector<double>& values) const {
     if (!dist_ || values.empty()) return;
     const parallel::Communicator& comm = dist_->communicator();
@@ -172,10 +186,12 @@ void RateEvaluator::solveSmoothingLengths(bool partial, bool startup) {
 }
 
 void RateEvaluator::computeRates(bool partial, bool startup) {
-    // Between two evaluations of the active particles the halo sends only what changed: nothing
-    // but the passes of a global evaluation (the zeroed rates) writes a remote ghost's fields.
-    if (dist_) dist_->sendChanges(pipeline_.integrator().evaluatesSubsets(), partial && lastPartial_);
+    // Between two evaluations of the active particles (or after drift(), which sent every change)
+    // the halo sends only what changed: nothing but the passes of a global evaluation (the zeroed
+    // rates) writes a remote ghost's fields.
+    if (dist_) dist_->sendChanges(pipeline_.integrator().evaluatesSubsets(), partial && (lastPartial_ || haloInStep_));
     lastPartial_ = partial;
+    haloInStep_ = false;
     solveSmoothingLengths(partial, startup);
     StepContext ctx = context(partial, startup);
     PairTerms pairTerms; // what the effects hand to the force loop in this evaluation

@@ -40,6 +40,7 @@ public:
     std::vector<std::uint32_t> foldIntoOwners(std::vector<double>& perSlot, bool larger) override {
         return dist_ ? dist_->foldIntoOwners(particles_, perSlot, larger) : std::vector<std::uint32_t>{};
     }
+    void drift(const SlotDrift& drift, const std::vector<std::string>& written, EvaluationSet next) override;
     Particles& particles() override { return particles_; }
     const NeighbourList& pairs() const override { return pairs_; }
     double supportRatio() const override;
@@ -102,6 +103,7 @@ private:
     bool effectsReadMoments_; // an effect reads the h solve's velocity moments (fixed when assembled)
     bool rebuildNeighbours_ = true;
     bool lastPartial_ = false; // the last evaluation was of the active particles only
+    bool haloInStep_ = false;  // drift() left every remote ghost with its owner's values since
     double time_ = 0; // of the state last evaluated
     std::vector<std::uint32_t> active_; // the active real particles, in index order
     std::vector<std::uint32_t> solved_; // active_ and the particles they read (h solve)

@@ -9,6 +9,8 @@
 #include "sph/StepContext.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace shizuku {
@@ -25,6 +27,10 @@ enum class EvaluationSet {
     active // the particles whose field::timeStepActive is 1 (individual time steps); the others
            // keep the rates of their last evaluation
 };
+
+// A drift of the slots [first, last) (individual time steps, Evaluator::drift): the positions
+// too, or only the fields predicted along with them (velocity, u, ...).
+using SlotDrift = std::function<void(std::size_t first, std::size_t last, bool positions)>;
 
 // The slot whose per-slot entry stands for slot j (Evaluator::toRemoteGhosts): j itself for a
 // real particle or a remote ghost, the owner for a periodic image.
@@ -67,6 +73,20 @@ public:
         (void)perSlot;
         (void)larger;
         return {};
+    }
+
+    // Individual time steps, before an evaluation of `next`: applies `drift` to the real particles
+    // and, in a distributed run, to the remote ghosts, which first receive their owners' current
+    // fields, so that the halo need not send again what the drift wrote (`written`, the fields it
+    // writes): the same arithmetic on the same values gives the same bits. A remote ghost that is
+    // a periodic image of its owner's particle is predicted but not moved (its position is the
+    // drifted one plus the shift, which is not the shifted one drifted) and gets its position
+    // from the owner. With `next` all, the evaluation sends every field: only the real
+    // particles are drifted.
+    virtual void drift(const SlotDrift& drift, const std::vector<std::string>& written, EvaluationSet next) {
+        (void)written;
+        (void)next;
+        drift(0, particles().size(), true);
     }
 
     virtual Particles& particles() = 0;
