@@ -59,43 +59,66 @@ void HaloChanges::drifted(const Particles& p, const std::vector<std::string>& na
 
 void HaloChanges::encode(const Particles& p, const std::vector<std::string>& names, int q,
                          const std::vector<std::uint32_t>& slots, std::vector<char>& out) {
-    const std::size_t m = slots.size(), maskBytes = (m + 7) / 8;
+    struct Column {
+        const double* data;
+        std::vector<double>* sent;
+        bool known; // else never sent since the build: send all
+    };
+    const std::size_t m = slots.size();
+    std::vector<Column> columns;
     for (const auto& name : names) {
         const Field& f = p.field(name);
         for (int c = 0; c < f.components(); ++c) {
             auto& toAll = sent_[name][static_cast<std::size_t>(c)];
             if (toAll.size() <= static_cast<std::size_t>(q)) toAll.resize(static_cast<std::size_t>(q) + 1);
             std::vector<double>& sent = toAll[static_cast<std::size_t>(q)];
-            const bool known = sent.size() == m; // else never sent since the build: send all
+            const bool known = sent.size() == m;
             sent.resize(m);
-            const std::size_t mask = out.size();
-            out.resize(mask + maskBytes, 0);
-            for (std::size_t k = 0; k < m; ++k) {
-                const double v = f.data[c][slots[k]];
-                if (known && same(v, sent[k])) continue;
-                out[mask + k / 8] = static_cast<char>(out[mask + k / 8] | (1 << (k % 8)));
-                const char* b = reinterpret_cast<const char*>(&v);
-                out.insert(out.end(), b, b + sizeof v);
-                sent[k] = v;
-            }
+            columns.push_back({f.data[c].data(), &sent, known});
+        }
+    }
+    const std::size_t slotMask = out.size(), columnBytes = (columns.size() + 7) / 8;
+    out.resize(slotMask + (m + 7) / 8, 0);
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t mask = out.size();
+        out.resize(mask + columnBytes, 0);
+        bool any = false;
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            const double v = columns[c].data[slots[k]];
+            double& sent = (*columns[c].sent)[k];
+            if (columns[c].known && same(v, sent)) continue;
+            out[mask + c / 8] = static_cast<char>(out[mask + c / 8] | (1 << (c % 8)));
+            const char* b = reinterpret_cast<const char*>(&v);
+            out.insert(out.end(), b, b + sizeof v);
+            sent = v;
+            any = true;
+        }
+        if (!any) {
+            out.resize(mask); // nothing of this slot changed: its bit stays clear
+        } else {
+            out[slotMask + k / 8] = static_cast<char>(out[slotMask + k / 8] | (1 << (k % 8)));
         }
     }
 }
 
 void HaloChanges::decode(Particles& p, const std::vector<std::string>& names, std::size_t first, std::size_t count,
                          const std::vector<char>& in) {
-    const std::size_t maskBytes = (count + 7) / 8;
-    const char* at = in.data();
+    std::vector<double*> columns;
     for (const auto& name : names) {
         Field& f = p.field(name);
-        for (int c = 0; c < f.components(); ++c) {
-            const char* mask = at;
-            at += maskBytes;
-            for (std::size_t k = 0; k < count; ++k) {
-                if (!(mask[k / 8] & (1 << (k % 8)))) continue;
-                std::memcpy(&f.data[c][first + k], at, sizeof(double));
-                at += sizeof(double);
-            }
+        for (int c = 0; c < f.components(); ++c) columns.push_back(f.data[c].data());
+    }
+    const std::size_t columnBytes = (columns.size() + 7) / 8;
+    const char* slotMask = in.data();
+    const char* at = slotMask + (count + 7) / 8;
+    for (std::size_t k = 0; k < count; ++k) {
+        if (!(slotMask[k / 8] & (1 << (k % 8)))) continue;
+        const char* mask = at;
+        at += columnBytes;
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            if (!(mask[c / 8] & (1 << (c % 8)))) continue;
+            std::memcpy(&columns[c][first + k], at, sizeof(double));
+            at += sizeof(double);
         }
     }
 }

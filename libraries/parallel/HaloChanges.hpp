@@ -6,8 +6,11 @@
 // ghosts end bitwise equal to their owners either way (provided it has not written them itself;
 // DistributedSearch.hpp says when the exchange relies on this).
 //
-// Message per destination, per field component in the order of the names: a bitmask over the
-// slots sent to it (one bit per slot, set where the value changed), then the changed values.
+// Message per destination: a bitmask over the slots sent to it (one bit per slot, set where any
+// value changed), then for each slot so marked, in slot order, a bitmask over the field
+// components (in the order of the names, then of the components) and the changed values. So an
+// exchange costs one bit per remote ghost and a few bytes per changed one, whatever the number of
+// fields.
 #include "core/Particles.hpp"
 
 #include <array>
