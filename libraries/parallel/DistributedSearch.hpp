@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,9 +60,13 @@ public:
     // Per-slot values (indexed like p's slots) along the halo, for individual time steps
     // (RemoteGhostValues.cpp): each remote ghost's entry becomes its owner's; or each remote
     // ghost's entry goes back to its owner, which keeps the larger (or smaller) of the two, and the
-    // real particles whose entry changed are returned (in index order).
+    // real particles whose entry changed are returned (in index order). Only the entries that moved
+    // from their start travel: the start is `start` for every remote ghost when given, else the
+    // owner's entry of the last toRemoteGhosts (then, as the limiter does, toRemoteGhosts comes
+    // first in the same halo, and between folds the owners' entries move only the fold's way).
     void toRemoteGhosts(const Particles& p, std::vector<double>& perSlot);
-    std::vector<std::uint32_t> foldIntoOwners(const Particles& p, std::vector<double>& perSlot, bool larger);
+    std::vector<std::uint32_t> foldIntoOwners(const Particles& p, std::vector<double>& perSlot, bool larger,
+                                              std::optional<double> start = std::nullopt);
 
     // The serial order of every slot (real particles first; see above), for gathering output.
     const std::vector<std::uint64_t>& keys() const { return keys_; }
@@ -92,6 +97,10 @@ private:
     std::uint64_t bytesSent_ = 0;
     bool remember_ = false, changesOnly_ = false;
     HaloChanges sent_; // what the remote ghosts hold, while remember_
+    // RemoteGhostValues.cpp: per rank, the entries toRemoteGhosts last sent along its route and
+    // received along the route from it; per remote ghost, where its entry started for the folds.
+    std::vector<std::vector<double>> valuesSent_, valuesReceived_;
+    std::vector<double> foldStart_;
 };
 
 // Keys (see above): a real particle's is its serial index times 8; an image's adds which

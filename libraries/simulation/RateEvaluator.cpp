@@ -81,8 +81,9 @@ void RateEvaluator::collectActive() {
         needed_[i] = 1;
         for (const std::size_t j : rows(i)) needed_[standInSlot(particles_, j)] = 1;
     }
-    // Distributed: a remote neighbour of an active particle is solved by the process that owns it.
-    foldIntoOwners(needed_, true);
+    // Distributed: a remote neighbour of an active particle is solved by the process that owns it
+    // (only the marked ones travel: every remote ghost's entry started at 0).
+    if (dist_) dist_->foldIntoOwners(particles_, needed_, true, 0.0);
     solved_.clear();
     for (std::size_t i = 0; i < n; ++i) {
         if (needed_[i]) solved_.push_back(static_cast<std::uint32_t>(i));

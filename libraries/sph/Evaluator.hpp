@@ -67,7 +67,10 @@ public:
     // stand for their owners, whose entries are the ones that count.
     //   toRemoteGhosts: each remote ghost's entry becomes its owner's.
     //   foldIntoOwners: each remote ghost's entry goes back to its owner, which keeps the larger
-    //   (or the smaller) of the two; returns the real particles whose entry changed.
+    //   (or the smaller) of the two; returns the real particles whose entry changed. The remote
+    //   ghosts' entries start from their owners' (a toRemoteGhosts of the same array first), and
+    //   between two folds an owner's entry moves only the fold's way: only the entries that moved
+    //   travel.
     virtual void toRemoteGhosts(std::vector<double>& perSlot) { (void)perSlot; }
     virtual std::vector<std::uint32_t> foldIntoOwners(std::vector<double>& perSlot, bool larger) {
         (void)perSlot;
