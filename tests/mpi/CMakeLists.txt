@@ -33,6 +33,18 @@ mpi_matches_serial(sod1D_individualTimeSteps ${PROJECT_SOURCE_DIR}/tutorials/sho
   "sphSchemes:integrator: {type: leapfrog, cfl: 0.3, individualTimeSteps: {maxLevels: 6}}"
   "sphSchemes:formulation: {type: volume}"
   "physics:viscosity: {type: artificialViscosity, alpha: 1.0, balsara: true, alphaMin: 0.1}")
+# A sub-step sends only what its active particles changed: the processes that hold a remote
+# ghost drift it as its owner does (Evaluator::drift), the halo's changes cost a bit per ghost,
+# and the per-slot arrays send only the entries that matter. The same Sedov run as above, bit for
+# bit; the bounds are below what the earlier exchange sent (497 and 1413 bytes per
+# particle-update on 2 and 3 processes, every ghost's x, v, u at every sub-step), above the
+# current figures (382 and 1062; libraries/parallel/README.md, "Measured").
+add_test(NAME mpi_individualTimeSteps_sends_active_particles_only
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_matches_serial.sh ${CMAKE_BINARY_DIR}/bin ${MPIEXEC_EXECUTABLE}
+          ${PROJECT_SOURCE_DIR}/tests/hard/cases/sedov2D ${CMAKE_BINARY_DIR}/mpi-runs/sendsActiveOnly 0.012 0.004 20
+          "sphSchemes:integrator: {type: leapfrog, cfl: 0.3, individualTimeSteps: {maxLevels: 6}}" bytes=440:1240)
+shizuku_test_properties(mpi_individualTimeSteps_sends_active_particles_only PROPERTIES LABELS mpi TIMEOUT 180
+  PASS_REGULAR_EXPRESSION "mpi ok")
 # Y-DISPH with a stiff Tait liquid in a periodic 2D box (625 particles): the EOS reconciliation's
 # Newton steps and linear solves after every step, its statistics in the report.
 mpi_matches_serial(ydisph ${CMAKE_CURRENT_SOURCE_DIR}/cases/ydisphTaitBox 0.02 0.01 8 report)

@@ -16,17 +16,20 @@
 #   functions=<file>: <file> is the case's system/functions, and every file under postProcessing/
 #              (probe and gauge series) of each run, the legs' included, is the serial run's byte
 #              for byte (without it the case runs without system/functions);
+#   bytes=<np2>:<np3>: the run report's bytes sent between processes per particle-update are
+#              below <np2> on 2 processes and <np3> on 3 (what the halo sends, e.g. that a
+#              sub-step of individual time steps sends only what its active particles changed);
 #   report:    the run report's conservation line (total energy, heating and cooling ledgers
 #              included) and the formulation's statistics (Y-DISPH: its iteration counts and
 #              residuals) are the serial run's.
-#   check_mpi_matches_serial.sh <bin dir> <mpiexec> <case dir> <scratch dir> <endTime> <writeInterval> <half> [<edit>|functions=<file>|report ...]
+#   check_mpi_matches_serial.sh <bin dir> <mpiexec> <case dir> <scratch dir> <endTime> <writeInterval> <half> [<edit>|functions=<file>|bytes=<np2>:<np3>|report ...]
 set -uo pipefail
 bin=$1 mpiexec=$2 case=$3 work=$4 endTime=$5 interval=$6 half=$7
 shift 7
 checks=, edits=()
 for arg in "$@"; do
   case "$arg" in
-    report | functions=*) checks+="$arg," ;;
+    report | functions=* | bytes=*) checks+="$arg," ;;
     *) edits+=("$arg") ;;
   esac
 done
@@ -105,6 +108,21 @@ for np in 1 2 3; do
   mpirun "$np" "$bin/sphSolve" -case "$work/np$np/c" > "$work/np$np/log" 2>&1 || fail "mpirun -np $np: $(tail -3 "$work/np$np/log")"
   same "np$np"
 done
+if has bytes; then
+  bounds=$(sed -n 's/.*,bytes=\([^,]*\),.*/\1/p' <<< "$checks")
+  for np in 2 3; do
+    bound=${bounds%%:*}
+    [ "$np" = 3 ] && bound=${bounds#*:}
+    line=$(grep -o 'Distributed: .*' "$work/np$np/log") || fail "np$np: no 'Distributed:' line in the report"
+    sent=$(grep -o '[0-9.e+]* bytes sent per particle-update' <<< "$line" | cut -d' ' -f1)
+    ghosts=$(grep -o '[0-9.e+]* remote ghosts per particle' <<< "$line" | cut -d' ' -f1)
+    [ -n "$sent" ] && [ -n "$ghosts" ] || fail "np$np: cannot read the 'Distributed:' line: $line"
+    awk -v s="$sent" -v g="$ghosts" 'BEGIN { exit !(g > 0) }' || fail "np$np: no remote ghosts ($line): nothing was exchanged"
+    awk -v s="$sent" -v b="$bound" 'BEGIN { exit !(s < b) }' || \
+      fail "np$np: $sent bytes sent per particle-update, not below $bound ($ghosts remote ghosts per particle)"
+    echo "np$np: $sent bytes sent per particle-update (below $bound), $ghosts remote ghosts per particle"
+  done
+fi
 # The same two legs: serially, then 2 processes to step $half and 3 to the end.
 legs() { # <run> <first leg's command...> -- <second leg's command...>
   local run=$1; shift
