@@ -4,14 +4,9 @@
 
 #include "core/FieldNames.hpp"
 
-#include <bit>
 #include <cstring>
 
 namespace shizuku::parallel {
-
-namespace {
-bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-} // namespace
 
 void HaloChanges::reset(const Particles& p, const std::vector<std::vector<std::uint32_t>>& sendTo) {
     sent_.clear();
@@ -86,7 +81,7 @@ void HaloChanges::encode(const Particles& p, const std::vector<std::string>& nam
         for (std::size_t c = 0; c < columns.size(); ++c) {
             const double v = columns[c].data[slots[k]];
             double& sent = (*columns[c].sent)[k];
-            if (columns[c].known && same(v, sent)) continue;
+            if (columns[c].known && sameBits(v, sent)) continue;
             out[mask + c / 8] = static_cast<char>(out[mask + c / 8] | (1 << (c % 8)));
             const char* b = reinterpret_cast<const char*>(&v);
             out.insert(out.end(), b, b + sizeof v);

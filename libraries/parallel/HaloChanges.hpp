@@ -14,12 +14,16 @@
 #include "core/Particles.hpp"
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
 namespace shizuku::parallel {
+
+// Whether two values have the same bits (what "changed" means along the halo: -0 is not 0).
+inline bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 class HaloChanges {
 public:

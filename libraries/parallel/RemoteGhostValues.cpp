@@ -14,7 +14,6 @@
 #include "parallel/DistributedSearch.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
 
 namespace shizuku::parallel {
@@ -23,7 +22,6 @@ namespace {
 // The real particle a local slot stands for (a periodic image stands for its owner).
 std::size_t realOf(const Particles& p, std::size_t s) { return s < p.size() ? s : p.ghostOwner(s); }
 
-bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 // Appends to `out` a bitmask over values[0..m) (set where a value's bits differ from known's, or
 // everywhere when `known` is null) and the values so marked; `known` then holds `values`.
@@ -31,7 +29,7 @@ void encodeChanges(const double* values, double* known, std::size_t m, std::vect
     const std::size_t mask = out.size();
     out.resize(mask + (m + 7) / 8, 0);
     for (std::size_t k = 0; k < m; ++k) {
-        if (known && same(values[k], known[k])) continue;
+        if (known && sameBits(values[k], known[k])) continue;
         out[mask + k / 8] = static_cast<char>(out[mask + k / 8] | (1 << (k % 8)));
         const char* b = reinterpret_cast<const char*>(&values[k]);
         out.insert(out.end(), b, b + sizeof(double));
@@ -64,10 +62,10 @@ void DistributedSearch::toRemoteGhosts(const Particles& p, std::vector<double>& 
         values.clear();
         for (std::uint32_t s : sendTo_[q]) values.push_back(perSlot[realOf(p, s)]);
         std::vector<double>& known = valuesSent_[q];
-        const bool same = known.size() == values.size(); // else a route of another length: send all
+        const bool sameRoute = known.size() == values.size(); // else a route of another length: send all
         known.resize(values.size());
-        if (!same) std::copy(values.begin(), values.end(), known.begin());
-        encodeChanges(values.data(), same ? known.data() : nullptr, values.size(), send[q]);
+        if (!sameRoute) std::copy(values.begin(), values.end(), known.begin());
+        encodeChanges(values.data(), sameRoute ? known.data() : nullptr, values.size(), send[q]);
         bytesSent_ += send[q].size();
     }
     const std::vector<std::vector<char>> got = comm_.exchange(send);
