@@ -1,10 +1,11 @@
 #pragma once
 // The values a process last sent to each other process's remote ghosts, so that an exchange can
 // send only what changed since (DistributedSearch::exchange with individual time steps): in a
-// sub-step every particle drifts, but h, the kernel sums, the state and the rates change only for
-// the particles evaluated, which are few. A change is a different bit pattern, so the receiver's
-// ghosts end bitwise equal to their owners either way (provided it has not written them itself;
-// DistributedSearch.hpp says when the exchange relies on this).
+// sub-step h, the kernel sums, the state and the rates change only for the particles evaluated,
+// which are few, and every particle drifts, which the receivers apply to their remote ghosts
+// themselves (drifted()). A change is a different bit pattern, so the receiver's ghosts end
+// bitwise equal to their owners either way (provided it has not written them itself but by that
+// drift; DistributedSearch.hpp says when the exchange relies on this).
 //
 // Message per destination: a bitmask over the slots sent to it (one bit per slot, set where any
 // value changed), then for each slot so marked, in slot order, a bitmask over the field
