@@ -158,6 +158,22 @@ void Communicator::abort(int code) const {
     std::exit(code);
 }
 
+std::uint64_t Communicator::exscan(std::uint64_t v) const {
+    if (size_ == 1) return 0;
+    std::uint64_t r = 0;
+    MPI_Exscan(&v, &r, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+    return rank_ == 0 ? 0 : r; // undefined on rank 0
+}
+double Communicator::exscan(double v) const {
+    if (size_ == 1) return 0.0;
+    double r = 0;
+    MPI_Exscan(&v, &r, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return rank_ == 0 ? 0.0 : r;
+}
+void Communicator::sum(std::span<double> v) const {
+    if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+}
+
 #else // one process
 
 MpiSession::MpiSession(int&, char**&) {}
@@ -181,6 +197,9 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
 void Communicator::broadcast(std::vector<char>&) const {}
 std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& mine) const { return {mine}; }
 void Communicator::abort(int code) const { std::exit(code); }
+std::uint64_t Communicator::exscan(std::uint64_t) const { return 0; }
+double Communicator::exscan(double) const { return 0.0; }
+void Communicator::sum(std::span<double>) const {}
 
 #endif
 

@@ -60,6 +60,12 @@ public:
         return v;
     }
 
+    // The sum over the lower ranks (0 on rank 0: an exclusive prefix sum, MPI_Exscan), and the
+    // element-wise sum of an array over every process, in place (DistributedSort, Decomposition).
+    std::uint64_t exscan(std::uint64_t v) const;
+    double exscan(double v) const;
+    void sum(std::span<double> v) const;
+
 private:
     friend class MpiSession;
     int rank_ = 0, size_ = 1;

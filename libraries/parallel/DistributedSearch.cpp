@@ -1,6 +1,7 @@
 #include "parallel/DistributedSearch.hpp"
 
 #include "core/FieldNames.hpp"
+#include "parallel/DistributedSort.hpp"
 #include "parallel/HilbertCurve.hpp"
 #include "parallel/ParticleRecords.hpp"
 
@@ -20,6 +21,11 @@ std::array<const double*, 3> positions(const Particles& p) {
     for (int k = p.dim(); k < 3; ++k) x[k] = x[0];
     return x;
 }
+// A particle's place in the serial cell sort.
+struct CellKey {
+    std::uint64_t cell, serial;
+    bool operator<(const CellKey& o) const { return cell != o.cell ? cell < o.cell : serial < o.serial; }
+};
 void point(const std::array<const double*, 3>& x, std::size_t i, int dim, double* out) {
     for (int k = 0; k < 3; ++k) out[k] = k < dim ? x[k][i] : 0.0;
 }
@@ -106,53 +112,29 @@ void DistributedSearch::migrate(Particles& p, std::vector<double>& cutoff, const
     const int dim = p.dim();
     const auto x = positions(p);
     const CellGrid::Bounds box = uniteBounds(CellGrid::bounds(dim, x, n), dim);
-    // What every process needs to know of each particle to place it: its cell in the serial
-    // grid and its serial index (the serial sort's keys), its curve index and its cost.
-    struct Place {
-        std::uint64_t cell, serial, curve;
-        double cost;
-    };
-    std::vector<Place> mine(n);
+    // Each particle's cell in the serial grid and its previous serial index (the serial sort's
+    // keys: by cell, stable in the previous order), its place on the curve and its cost (the
+    // candidates of the last list).
+    std::vector<CellKey> byCell(n);
+    std::vector<CurveKey> curve(n);
+    std::vector<double> cost(n, 1.0);
     const bool measured = previous.particles() == n;
     for (std::size_t i = 0; i < n; ++i) {
         double xi[3];
         point(x, i, dim, xi);
-        mine[i] = {realsGrid.cellOf(xi), serialIndexOf(keys_[i]), hilbertIndex(xi, box.lo, box.hi, dim),
-                   measured ? 1.0 + static_cast<double>(previous.count(i)) : 1.0};
+        byCell[i] = {realsGrid.cellOf(xi), serialIndexOf(keys_[i])};
+        curve[i].curve = hilbertIndex(xi, box.lo, box.hi, dim);
+        if (measured) cost[i] = 1.0 + static_cast<double>(previous.count(i));
     }
-    std::vector<std::size_t> counts;
-    const std::vector<char> gathered = comm_.allgather(Communicator::toBytes(mine), &counts);
-    const std::vector<Place> all = Communicator::fromBytes<Place>(gathered);
-    std::size_t offset = 0;
-    for (int r = 0; r < comm_.rank(); ++r) offset += counts[r] / sizeof(Place);
-    // The serial sort: by cell, stable in the previous order.
-    std::vector<std::uint32_t> bySerial(all.size());
-    std::iota(bySerial.begin(), bySerial.end(), 0);
-    std::sort(bySerial.begin(), bySerial.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return all[a].cell != all[b].cell ? all[a].cell < all[b].cell : all[a].serial < all[b].serial;
-    });
-    std::vector<std::uint64_t> newIndex(all.size());
-    for (std::size_t k = 0; k < bySerial.size(); ++k) newIndex[bySerial[k]] = k;
-    // Ownership along the curve.
-    std::vector<std::uint32_t> byCurve(all.size());
-    std::iota(byCurve.begin(), byCurve.end(), 0);
-    std::sort(byCurve.begin(), byCurve.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return CurveKey{all[a].curve, newIndex[a]} < CurveKey{all[b].curve, newIndex[b]};
-    });
-    std::vector<CurveKey> curveKeys(all.size());
-    std::vector<double> cost(all.size());
-    for (std::size_t k = 0; k < byCurve.size(); ++k) {
-        curveKeys[k] = {all[byCurve[k]].curve, newIndex[byCurve[k]]};
-        cost[k] = all[byCurve[k]].cost;
-    }
-    const std::vector<int> ownerInCurveOrder = decomposition_.assign(curveKeys, cost, comm_.size());
-    std::vector<int> owner(all.size());
-    for (std::size_t k = 0; k < byCurve.size(); ++k) owner[byCurve[k]] = ownerInCurveOrder[k];
+    // The new serial index: the rank among every process's particles, sorted together.
+    const std::vector<std::uint64_t> newIndex = DistributedSort<CellKey>(comm_, byCell).ranks();
+    for (std::size_t i = 0; i < n; ++i) curve[i].serial = newIndex[i];
+    const std::vector<int> owner = decomposition_.assign(comm_, curve, cost, comm_.size());
     // Send each particle to its owner, with its new key and cutoff.
     const ParticleRecords records(p);
     std::vector<std::vector<char>> send(comm_.size());
     for (std::size_t i = 0; i < n; ++i) {
-        records.append(p, i, realKey(newIndex[offset + i]), cutoff[i], send[owner[offset + i]]);
+        records.append(p, i, realKey(newIndex[i]), cutoff[i], send[owner[i]]);
     }
     for (int q = 0; q < comm_.size(); ++q) {
         if (q != comm_.rank()) bytesSent_ += send[q].size();

@@ -50,18 +50,30 @@ add_test(NAME mpi_accepts_every_model
 shizuku_test_properties(mpi_accepts_every_model PROPERTIES LABELS mpi TIMEOUT 120
   PASS_REGULAR_EXPRESSION "every model accepted")
 
+# mpi_program_tests(<test name> <target> <timeout> <pass text>): <target> under mpirun on 1, 2 and
+# 3 processes, tests <test name>_np1/2/3, passing when the root prints <pass text>.
+function(mpi_program_tests NAME TARGET TIMEOUT PASS)
+  foreach(np 1 2 3)
+    add_test(NAME ${NAME}_np${np}
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np ${np}
+              $<TARGET_FILE:${TARGET}>)
+    shizuku_test_properties(${NAME}_np${np} PROPERTIES LABELS mpi TIMEOUT ${TIMEOUT}
+      ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "${PASS}")
+  endforeach()
+endfunction()
+
 # selfGravity across processes: the tree's forces against the direct sum and, fully opened,
 # against the serial run's (SelfGravityForcesMpi.cpp), on 1, 2 and 3 processes.
 add_executable(mpiSelfGravityForces SelfGravityForcesMpi.cpp)
 target_link_libraries(mpiSelfGravityForces PRIVATE Shizuku::physics)
 target_include_directories(mpiSelfGravityForces PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/selfGravity)
-foreach(np 1 2 3)
-  add_test(NAME mpi_selfGravity_forces_np${np}
-    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np ${np}
-            $<TARGET_FILE:mpiSelfGravityForces>)
-  shizuku_test_properties(mpi_selfGravity_forces_np${np} PROPERTIES LABELS mpi TIMEOUT 120
-    ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "selfGravity forces ok")
-endforeach()
+mpi_program_tests(mpi_selfGravity_forces mpiSelfGravityForces 120 "selfGravity forces ok")
+
+# The sample sort that orders a distributed run's particles (the serial index, the curve's cuts)
+# against std::stable_sort and one process's cuts (DistributedSortMpi.cpp), on 1, 2 and 3 processes.
+add_executable(mpiDistributedSort DistributedSortMpi.cpp)
+target_link_libraries(mpiDistributedSort PRIVATE Shizuku::parallel)
+mpi_program_tests(mpi_distributedSort mpiDistributedSort 60 "distributed sort ok")
 
 # The hard suite's small self-gravitating polytrope on 2 and 3 processes against the serial run
 # (check_mpi_selfGravity.sh: energy conservation, the final state, at θ = 0.5 and fully opened).

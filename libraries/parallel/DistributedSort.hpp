@@ -1,0 +1,162 @@
+#pragma once
+// Every process's elements sorted together, without any process holding more than its share: a
+// sample sort. Each process sorts its own elements, contributes a regular sample of s of them
+// (s = min(P, 128)); every process sorts the P·s samples and takes every s-th as one of the
+// P − 1 splitters; each element goes to the process of its splitter range (one MPI_Alltoallv),
+// which merges the sorted runs it receives. Afterwards process r holds a contiguous piece of the
+// global order (`piece()`), the pieces in rank order, and the global rank of its first element
+// (`first()`, an exclusive scan of the piece sizes). `toOrigins` sends a value per element of the
+// piece back to the process and index the element came from (one more MPI_Alltoallv).
+//
+// The order is the one of std::stable_sort over the concatenation of every process's elements in
+// rank order: equal elements (by `Less`) are ordered by their process, then by their index there.
+// Because that makes every element distinct, the splitters also cut runs of equal elements, so
+// duplicates do not unbalance the pieces.
+//
+// Costs per process: O(n log n) work and O(n) memory for its own n elements and its piece, plus
+// O(P·s) for the samples (a few P² elements at most), independent of N otherwise. With regular
+// samples a piece holds at most about N/P + N/s elements (2 N/P while P <= 128) for equal shares
+// (Shi & Schaeffer's parallel sorting by regular sampling). One process: a local sort, no MPI.
+#include "parallel/Communicator.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+namespace shizuku::parallel {
+
+template <class T, class Less = std::less<T>> class DistributedSort {
+    static_assert(std::is_trivially_copyable_v<T>, "elements travel between processes as bytes");
+
+public:
+    DistributedSort(const Communicator& comm, const std::vector<T>& mine, Less less = Less())
+        : comm_(comm), less_(less), inputs_(mine.size()) {
+        if (mine.size() > UINT32_MAX) throw std::runtime_error("more than 2^32 elements on one process: use more processes");
+        std::vector<Item> items(mine.size());
+        for (std::size_t i = 0; i < mine.size(); ++i) {
+            items[i] = {mine[i], static_cast<std::uint32_t>(comm.rank()), static_cast<std::uint32_t>(i)};
+        }
+        const auto before = [this](const Item& a, const Item& b) { return itemLess(a, b); };
+        std::sort(items.begin(), items.end(), before);
+        if (!comm.distributed()) {
+            piece_ = std::move(items);
+            receivedFrom_ = {piece_.size()};
+            return;
+        }
+        const std::vector<Item> splitters = chooseSplitters(items);
+        // The local run's range for each process: [its splitter, the next one).
+        std::vector<std::vector<Item>> send(comm.size());
+        auto from = items.begin();
+        for (int q = 0; q < comm.size(); ++q) {
+            const auto to = q + 1 < comm.size() ? std::lower_bound(from, items.end(), splitters[q], before) : items.end();
+            send[q].assign(from, to);
+            from = to;
+        }
+        std::vector<std::vector<char>> bytes(comm.size());
+        for (int q = 0; q < comm.size(); ++q) bytes[q] = Communicator::toBytes(send[q]);
+        sentTo_.resize(comm.size());
+        for (int q = 0; q < comm.size(); ++q) sentTo_[q] = send[q].size();
+        const std::vector<std::vector<char>> got = comm.exchange(bytes);
+        receivedFrom_.resize(comm.size());
+        for (int q = 0; q < comm.size(); ++q) {
+            const std::vector<Item> run = Communicator::fromBytes<Item>(got[q]);
+            receivedFrom_[q] = run.size();
+            piece_.insert(piece_.end(), run.begin(), run.end());
+        }
+        mergeRuns();
+        first_ = comm.exscan(std::uint64_t{piece_.size()});
+    }
+
+    // This process's piece of the global order, and the global rank of its first element.
+    std::size_t size() const { return piece_.size(); }
+    const T& operator[](std::size_t j) const { return piece_[j].value; }
+    std::uint64_t first() const { return first_; }
+
+    // values[j] for element j of the piece, delivered to where that element came from: the
+    // result is indexed like this process's input.
+    template <class R> std::vector<R> toOrigins(const std::vector<R>& values) const {
+        static_assert(std::is_trivially_copyable_v<R>);
+        struct Back {
+            std::uint32_t index;
+            R value;
+        };
+        std::vector<R> out(inputs_);
+        if (!comm_.distributed()) {
+            for (std::size_t j = 0; j < piece_.size(); ++j) out[piece_[j].index] = values[j];
+            return out;
+        }
+        std::vector<std::vector<Back>> back(comm_.size());
+        for (int q = 0; q < comm_.size(); ++q) back[q].reserve(receivedFrom_[q]);
+        for (std::size_t j = 0; j < piece_.size(); ++j) back[piece_[j].rank].push_back({piece_[j].index, values[j]});
+        std::vector<std::vector<char>> bytes(comm_.size());
+        std::vector<std::size_t> expected(comm_.size());
+        for (int q = 0; q < comm_.size(); ++q) {
+            bytes[q] = Communicator::toBytes(back[q]);
+            expected[q] = sentTo_[q] * sizeof(Back); // what went there comes back
+        }
+        for (const std::vector<char>& b : comm_.exchange(bytes, expected)) {
+            for (const Back& r : Communicator::fromBytes<Back>(b)) out[r.index] = r.value;
+        }
+        return out;
+    }
+    // The global rank of each of this process's elements (indexed like its input).
+    std::vector<std::uint64_t> ranks() const {
+        std::vector<std::uint64_t> r(piece_.size());
+        for (std::size_t j = 0; j < r.size(); ++j) r[j] = first_ + j;
+        return toOrigins(r);
+    }
+
+private:
+    struct Item {
+        T value;
+        std::uint32_t rank, index; // where it came from: the tie-break and the way back
+    };
+    bool itemLess(const Item& a, const Item& b) const {
+        if (less_(a.value, b.value)) return true;
+        if (less_(b.value, a.value)) return false;
+        return a.rank != b.rank ? a.rank < b.rank : a.index < b.index;
+    }
+    // s regular samples of every process's sorted run, gathered and sorted: every s-th of them.
+    std::vector<Item> chooseSplitters(const std::vector<Item>& sorted) const {
+        const std::size_t P = static_cast<std::size_t>(comm_.size()), s = std::min<std::size_t>(P, 128);
+        std::vector<Item> sample;
+        if (!sorted.empty()) {
+            for (std::size_t k = 0; k < s; ++k) sample.push_back(sorted[k * sorted.size() / s]);
+        }
+        std::vector<Item> all = Communicator::fromBytes<Item>(comm_.allgather(Communicator::toBytes(sample)));
+        std::sort(all.begin(), all.end(), [this](const Item& a, const Item& b) { return itemLess(a, b); });
+        std::vector<Item> splitters;
+        // With no element anywhere every piece is empty and the splitters are never compared.
+        for (std::size_t q = 1; q < P && !all.empty(); ++q) splitters.push_back(all[q * all.size() / P]);
+        splitters.resize(P - 1);
+        return splitters;
+    }
+    // The piece is the received runs (each sorted) one after the other: merged pairwise.
+    void mergeRuns() {
+        std::vector<std::size_t> bounds{0};
+        for (std::size_t n : receivedFrom_) bounds.push_back(bounds.back() + n);
+        const auto before = [this](const Item& a, const Item& b) { return itemLess(a, b); };
+        while (bounds.size() > 2) {
+            std::vector<std::size_t> next{0};
+            for (std::size_t k = 0; k + 2 < bounds.size(); k += 2) {
+                std::inplace_merge(piece_.begin() + bounds[k], piece_.begin() + bounds[k + 1],
+                                   piece_.begin() + bounds[k + 2], before);
+                next.push_back(bounds[k + 2]);
+            }
+            if (next.back() != bounds.back()) next.push_back(bounds.back());
+            bounds.swap(next);
+        }
+    }
+
+    const Communicator& comm_;
+    Less less_;
+    std::size_t inputs_;
+    std::vector<Item> piece_;
+    std::vector<std::size_t> sentTo_, receivedFrom_; // elements per process, both ways
+    std::uint64_t first_ = 0;
+};
+
+} // namespace shizuku::parallel
