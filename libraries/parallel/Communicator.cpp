@@ -173,6 +173,34 @@ double Communicator::exscan(double v) const {
 void Communicator::sum(std::span<double> v) const {
     if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 }
+std::vector<char> Communicator::alltoallv(std::span<const char> send, const std::vector<std::size_t>& sendBytes,
+                                          std::vector<std::size_t>& recvBytes) const {
+    if (size_ == 1) {
+        recvBytes = sendBytes;
+        return {send.begin(), send.end()};
+    }
+    std::vector<int> sc(size_), rc(size_);
+    for (int q = 0; q < size_; ++q) {
+        checkSize(sendBytes[q]);
+        sc[q] = static_cast<int>(sendBytes[q]);
+    }
+    checkSize(send.size());
+    if (recvBytes.empty()) {
+        MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, MPI_COMM_WORLD);
+        recvBytes.assign(rc.begin(), rc.end());
+    }
+    std::size_t total = 0;
+    for (int q = 0; q < size_; ++q) {
+        checkSize(recvBytes[q]);
+        rc[q] = static_cast<int>(recvBytes[q]);
+        total += recvBytes[q];
+    }
+    checkSize(total);
+    const std::vector<int> sd = displacements(sc), rd = displacements(rc);
+    std::vector<char> in(total);
+    MPI_Alltoallv(send.data(), sc.data(), sd.data(), MPI_BYTE, in.data(), rc.data(), rd.data(), MPI_BYTE, MPI_COMM_WORLD);
+    return in;
+}
 
 #else // one process
 
@@ -200,6 +228,11 @@ void Communicator::abort(int code) const { std::exit(code); }
 std::uint64_t Communicator::exscan(std::uint64_t) const { return 0; }
 double Communicator::exscan(double) const { return 0.0; }
 void Communicator::sum(std::span<double>) const {}
+std::vector<char> Communicator::alltoallv(std::span<const char> send, const std::vector<std::size_t>& sendBytes,
+                                          std::vector<std::size_t>& recvBytes) const {
+    recvBytes = sendBytes;
+    return {send.begin(), send.end()};
+}
 
 #endif
 

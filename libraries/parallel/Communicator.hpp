@@ -65,6 +65,12 @@ public:
     std::uint64_t exscan(std::uint64_t v) const;
     double exscan(double v) const;
     void sum(std::span<double> v) const;
+    // The exchange between every pair from one buffer into one: `send` holds the bytes for rank
+    // 0, then for rank 1, ... (sendBytes[q] for rank q); returns what every rank sent to this
+    // one, in rank order, recvBytes[q] from rank q. An empty recvBytes is filled in (one
+    // MPI_Alltoall of the counts more); a given one is the count each rank sends.
+    std::vector<char> alltoallv(std::span<const char> send, const std::vector<std::size_t>& sendBytes,
+                                std::vector<std::size_t>& recvBytes) const;
 
 private:
     friend class MpiSession;

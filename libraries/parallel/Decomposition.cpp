@@ -15,10 +15,16 @@ std::vector<int> owners(const std::vector<CurveKey>& keys, const std::vector<Cur
     }
     return o;
 }
-double imbalanceOf(const Communicator& comm, const std::vector<int>& owner, const std::vector<double>& cost, int ranks) {
-    std::vector<double> load(ranks, 0.0);
+// The loads of the ranks over every process, and the largest over the mean, minus 1; `count`
+// the particles of every process (summed with the loads: one reduction).
+double imbalanceOf(const Communicator& comm, const std::vector<int>& owner, const std::vector<double>& cost, int ranks,
+                   std::uint64_t* count = nullptr) {
+    std::vector<double> load(ranks + 1, 0.0);
     for (std::size_t i = 0; i < owner.size(); ++i) load[owner[i]] += cost[i];
+    load[ranks] = static_cast<double>(owner.size());
     comm.sum(load);
+    if (count) *count = static_cast<std::uint64_t>(load[ranks]);
+    load.pop_back();
     double total = 0;
     for (double l : load) total += l;
     const double mean = total / ranks;
@@ -35,10 +41,11 @@ struct ByKey {
 
 std::vector<int> Decomposition::assign(const Communicator& comm, const std::vector<CurveKey>& keys,
                                        const std::vector<double>& cost, int ranks) {
-    if (static_cast<int>(cuts_.size()) == ranks - 1 && comm.sum(std::uint64_t{keys.size()}) > 0) {
+    if (static_cast<int>(cuts_.size()) == ranks - 1) {
         std::vector<int> o = owners(keys, cuts_);
-        imbalance_ = imbalanceOf(comm, o, cost, ranks);
-        if (imbalance_ <= threshold_) return o;
+        std::uint64_t particles = 0;
+        imbalance_ = imbalanceOf(comm, o, cost, ranks, &particles);
+        if (imbalance_ <= threshold_ && particles > 0) return o;
     }
     cuts_ = newCuts(comm, keys, cost, ranks);
     ++rebalances_;

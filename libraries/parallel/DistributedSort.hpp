@@ -21,7 +21,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <functional>
+#include <span>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -47,25 +49,27 @@ public:
             return;
         }
         const std::vector<Item> splitters = chooseSplitters(items);
-        // The local run's range for each process: [its splitter, the next one).
-        std::vector<std::vector<Item>> send(comm.size());
-        auto from = items.begin();
+        // The local run's range for each process, [its splitter, the next one), sent from the
+        // sorted run itself; the runs received are the piece, merged.
+        std::vector<std::size_t> sendBytes(comm.size()), recvBytes;
+        sentTo_.resize(comm.size());
+        std::size_t from = 0;
         for (int q = 0; q < comm.size(); ++q) {
-            const auto to = q + 1 < comm.size() ? std::lower_bound(from, items.end(), splitters[q], before) : items.end();
-            send[q].assign(from, to);
+            const std::size_t to =
+                q + 1 < comm.size()
+                    ? std::lower_bound(items.begin() + from, items.end(), splitters[q], before) - items.begin()
+                    : items.size();
+            sentTo_[q] = to - from;
+            sendBytes[q] = sentTo_[q] * sizeof(Item);
             from = to;
         }
-        std::vector<std::vector<char>> bytes(comm.size());
-        for (int q = 0; q < comm.size(); ++q) bytes[q] = Communicator::toBytes(send[q]);
-        sentTo_.resize(comm.size());
-        for (int q = 0; q < comm.size(); ++q) sentTo_[q] = send[q].size();
-        const std::vector<std::vector<char>> got = comm.exchange(bytes);
+        std::vector<char> got = comm.alltoallv(bytesOf(items), sendBytes, recvBytes);
+        items = {};
         receivedFrom_.resize(comm.size());
-        for (int q = 0; q < comm.size(); ++q) {
-            const std::vector<Item> run = Communicator::fromBytes<Item>(got[q]);
-            receivedFrom_[q] = run.size();
-            piece_.insert(piece_.end(), run.begin(), run.end());
-        }
+        for (int q = 0; q < comm.size(); ++q) receivedFrom_[q] = recvBytes[q] / sizeof(Item);
+        piece_.resize(got.size() / sizeof(Item));
+        if (!got.empty()) std::memcpy(static_cast<void*>(piece_.data()), got.data(), got.size());
+        got = {};
         mergeRuns();
         first_ = comm.exscan(std::uint64_t{piece_.size()});
     }
@@ -88,17 +92,20 @@ public:
             for (std::size_t j = 0; j < piece_.size(); ++j) out[piece_[j].index] = values[j];
             return out;
         }
-        std::vector<std::vector<Back>> back(comm_.size());
-        for (int q = 0; q < comm_.size(); ++q) back[q].reserve(receivedFrom_[q]);
-        for (std::size_t j = 0; j < piece_.size(); ++j) back[piece_[j].rank].push_back({piece_[j].index, values[j]});
-        std::vector<std::vector<char>> bytes(comm_.size());
-        std::vector<std::size_t> expected(comm_.size());
+        // Grouped by the process each element came from, in rank order.
+        std::vector<std::size_t> at(comm_.size() + 1, 0), sendBytes(comm_.size()), recvBytes(comm_.size());
         for (int q = 0; q < comm_.size(); ++q) {
-            bytes[q] = Communicator::toBytes(back[q]);
-            expected[q] = sentTo_[q] * sizeof(Back); // what went there comes back
+            at[q + 1] = at[q] + receivedFrom_[q];
+            sendBytes[q] = receivedFrom_[q] * sizeof(Back);
+            recvBytes[q] = sentTo_[q] * sizeof(Back); // what went there comes back
         }
-        for (const std::vector<char>& b : comm_.exchange(bytes, expected)) {
-            for (const Back& r : Communicator::fromBytes<Back>(b)) out[r.index] = r.value;
+        std::vector<Back> back(piece_.size());
+        for (std::size_t j = 0; j < piece_.size(); ++j) back[at[piece_[j].rank]++] = {piece_[j].index, values[j]};
+        const std::vector<char> got = comm_.alltoallv(bytesOf(back), sendBytes, recvBytes);
+        for (std::size_t b = 0; b < got.size(); b += sizeof(Back)) {
+            Back r;
+            std::memcpy(static_cast<void*>(&r), got.data() + b, sizeof(Back));
+            out[r.index] = r.value;
         }
         return out;
     }
@@ -114,6 +121,9 @@ private:
         T value;
         std::uint32_t rank, index; // where it came from: the tie-break and the way back
     };
+    template <class E> static std::span<const char> bytesOf(const std::vector<E>& v) {
+        return {reinterpret_cast<const char*>(v.data()), v.size() * sizeof(E)};
+    }
     bool itemLess(const Item& a, const Item& b) const {
         if (less_(a.value, b.value)) return true;
         if (less_(b.value, a.value)) return false;
