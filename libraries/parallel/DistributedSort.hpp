@@ -14,7 +14,7 @@
 // duplicates do not unbalance the pieces.
 //
 // Costs per process: O(n log n) work and O(n) memory for its own n elements and its piece, plus
-// O(P·s) for the samples (a few P² elements at most), independent of N otherwise. With regular
+// O(P·s) for the samples (at most 128 P elements), independent of N otherwise. With regular
 // samples a piece holds at most about N/P + N/s elements (2 N/P while P <= 128) for equal shares
 // (Shi & Schaeffer's parallel sorting by regular sampling). One process: a local sort, no MPI.
 #include "parallel/Communicator.hpp"
