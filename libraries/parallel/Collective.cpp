@@ -2,7 +2,6 @@
 
 #include "parallel/DistributedSearch.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace shizuku::parallel {
@@ -45,22 +44,29 @@ std::uint64_t Collective::serialIndex(const Particles& p, std::size_t s) const {
 
 std::uint64_t Collective::serialOrder(std::size_t s) const { return dist_ ? dist_->keys()[s] : s; }
 
-double Collective::sumInSerialOrder(std::span<const double> terms) const {
-    double sum = 0;
-    if (!dist_) {
-        for (const double t : terms) sum += t;
-        return sum;
+double Collective::sum(std::span<const double> terms) const {
+    ExactSum s;
+    s.add(terms);
+    sum(std::span<ExactSum>(&s, 1));
+    return s.value();
+}
+
+void Collective::sum(std::span<ExactSum> sums) const {
+    if (!dist_ || !dist_->communicator().distributed()) return;
+    std::vector<std::int64_t> words;
+    words.reserve(sums.size() * ExactSum::words);
+    for (const ExactSum& s : sums) {
+        const auto w = s.toWords();
+        words.insert(words.end(), w.begin(), w.end());
     }
-    struct Term {
-        std::uint64_t key;
-        double value;
-    };
-    std::vector<Term> mine(terms.size());
-    for (std::size_t i = 0; i < terms.size(); ++i) mine[i] = {dist_->keys()[i], terms[i]};
-    std::vector<Term> all = dist_->communicator().allgather(mine);
-    std::sort(all.begin(), all.end(), [](const Term& a, const Term& b) { return a.key < b.key; });
-    for (const Term& t : all) sum += t.value;
-    return sum;
+    dist_->communicator().sum(words);
+    for (std::size_t k = 0; k < sums.size(); ++k) {
+        sums[k] = ExactSum::fromWords(std::span<const std::int64_t>(words).subspan(k * ExactSum::words, ExactSum::words));
+    }
+}
+
+void Collective::toRemoteGhosts(const Particles& p, std::vector<double>& perSlot) const {
+    if (dist_) halo().toRemoteGhosts(p, perSlot);
 }
 
 } // namespace shizuku::parallel

@@ -1,15 +1,21 @@
 #pragma once
 // What a model's own loop over the particles needs of the other processes of a distributed run:
-// an iteration that reads its neighbours' values (Y-DISPH's EOS reconciliation), an energy
-// ledger (heating, cooling) or an interpolation at points (probes). The evaluation's passes get
+// an iteration that reads its neighbours' values (Y-DISPH's EOS reconciliation), a linear solve
+// over every particle (its Newton step), an energy ledger (heating, cooling) or an interpolation
+// at points (probes). The evaluation's passes get
 // this from RateEvaluator; a loop a model runs by itself between them asks here:
 //   - the ghosts' copies of the fields it changed: the periodic images (Particles::updateGhosts)
 //     and the remote ghosts, sent by their owners (DistributedSearch::exchange);
 //   - decisions taken together (max, any), so every process iterates as often as the serial run;
-//   - sums in the serial run's order: every process's terms, ordered by the serial index of the
-//     particle they belong to and added one by one as the serial loop adds them, so the sum is
-//     the serial run's bit for bit (a reduction of partial sums would not be).
+//   - exact sums (core/ExactSum.hpp): every process adds its terms into a long accumulator, the
+//     accumulators are added as integers in one reduction of ExactSum::words values and rounded
+//     once, so the sum is the same bits whatever the order of the terms and however they are
+//     shared: the serial run's, at O(1) communication (a reduction of partial sums in doubles
+//     would give other bits on another number of processes);
+//   - per-slot arrays along the halo (toRemoteGhosts): a linear solver's iterate (Y-DISPH's
+//     Newton step, parallel/BiCGSTAB.hpp).
 // Serial (no distribution): every operation is the serial one. No <mpi.h> here (Communicator.hpp).
+#include "core/ExactSum.hpp"
 #include "core/Particles.hpp"
 #include "parallel/Communicator.hpp"
 
@@ -49,10 +55,16 @@ public:
     // The serial run's order of slot s among all slots (images after every real particle).
     std::uint64_t serialOrder(std::size_t s) const;
 
-    // Σ_i terms_i over the real particles of every process (terms: one per real particle of this
-    // one), added in the serial storage order starting from 0: the serial loop's sum, bit for bit.
-    // The same value on every process.
-    double sumInSerialOrder(std::span<const double> terms) const;
+    // The terms of every process summed exactly and rounded once (ExactSum): the same bits for any
+    // order and sharing of the terms, so the serial run's sum; the same value on every process.
+    double sum(std::span<const double> terms) const;
+    // Each accumulator becomes the sum of its counterparts on every process (one reduction for all).
+    void sum(std::span<ExactSum> sums) const;
+
+    // perSlot (one entry per slot, real particles first): each remote ghost's entry becomes its
+    // owner's (DistributedSearch::toRemoteGhosts); the periodic images' entries are left alone.
+    // Serial: nothing. Refused through a read-only distribution, as updateGhosts is.
+    void toRemoteGhosts(const Particles& p, std::vector<double>& perSlot) const;
 
     // Every process's records on every process, concatenated in rank order.
     template <class T> std::vector<T> allgather(const std::vector<T>& mine) const {

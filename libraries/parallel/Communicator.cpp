@@ -158,6 +158,12 @@ void Communicator::abort(int code) const {
     std::exit(code);
 }
 
+void Communicator::sum(std::span<std::int64_t> v) const {
+    if (size_ == 1) return;
+    checkSize(v.size());
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+}
+
 #else // one process
 
 MpiSession::MpiSession(int&, char**&) {}
@@ -181,6 +187,7 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
 void Communicator::broadcast(std::vector<char>&) const {}
 std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& mine) const { return {mine}; }
 void Communicator::abort(int code) const { std::exit(code); }
+void Communicator::sum(std::span<std::int64_t>) const {}
 
 #endif
 

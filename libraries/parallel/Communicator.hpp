@@ -43,6 +43,8 @@ public:
     std::vector<std::vector<char>> gather(const std::vector<char>& mine) const;
     // Ends every process at once with `code` (an error seen by one process only).
     [[noreturn]] void abort(int code) const;
+    // Element-wise sum of an integer array, in place (exact and order-free: ExactSum's words).
+    void sum(std::span<std::int64_t> v) const;
 
     // Typed forms for arrays of plain values.
     template <class T> std::vector<T> allgather(const std::vector<T>& mine) const {

@@ -63,7 +63,7 @@ TEST(YDISPHReconciliation, NewtonReachesTheToleranceInAtMostSixIterationsInAStif
     std::printf("[ measured ] newton: %s\n", newton.statistics.c_str());
     ASSERT_GT(newton.steps, 50);
     // The first step also removes the start's inconsistency: the prescribed density's kernel
-    // error times Γ, a residual of order 1e2 (measured 5e-9 after its 6 iterations). Every later
+    // error times Γ, a residual of order 1e2 (measured 8e-9 after its 6 iterations). Every later
     // step must end below the tolerance within the cap.
     EXPECT_LE(newton.cappedSteps, 1) << newton.statistics;
     EXPECT_LE(newton.maxIterations, 6);

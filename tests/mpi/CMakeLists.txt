@@ -50,18 +50,30 @@ add_test(NAME mpi_accepts_every_model
 shizuku_test_properties(mpi_accepts_every_model PROPERTIES LABELS mpi TIMEOUT 120
   PASS_REGULAR_EXPRESSION "every model accepted")
 
+# mpi_on_1_2_3(<test name> <target> <timeout> <pass expression>): the test program under mpirun on
+# 1, 2 and 3 processes, as <test name>_np1, _np2, _np3.
+function(mpi_on_1_2_3 NAME TARGET TIMEOUT PASS)
+  foreach(np 1 2 3)
+    add_test(NAME ${NAME}_np${np}
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np ${np}
+              $<TARGET_FILE:${TARGET}>)
+    shizuku_test_properties(${NAME}_np${np} PROPERTIES LABELS mpi TIMEOUT ${TIMEOUT}
+      ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "${PASS}")
+  endforeach()
+endfunction()
+
 # selfGravity across processes: the tree's forces against the direct sum and, fully opened,
 # against the serial run's (SelfGravityForcesMpi.cpp), on 1, 2 and 3 processes.
 add_executable(mpiSelfGravityForces SelfGravityForcesMpi.cpp)
 target_link_libraries(mpiSelfGravityForces PRIVATE Shizuku::physics)
 target_include_directories(mpiSelfGravityForces PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/selfGravity)
-foreach(np 1 2 3)
-  add_test(NAME mpi_selfGravity_forces_np${np}
-    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np ${np}
-            $<TARGET_FILE:mpiSelfGravityForces>)
-  shizuku_test_properties(mpi_selfGravity_forces_np${np} PROPERTIES LABELS mpi TIMEOUT 120
-    ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "selfGravity forces ok")
-endforeach()
+mpi_on_1_2_3(mpi_selfGravity_forces mpiSelfGravityForces 120 "selfGravity forces ok")
+
+# Order-free reductions (ExactSumMpi.cpp): Collective's exact sum and the distributed BiCGSTAB give
+# the one-process bits on 1, 2 and 3 processes.
+add_executable(mpiExactSum ExactSumMpi.cpp)
+target_link_libraries(mpiExactSum PRIVATE Shizuku::parallel)
+mpi_on_1_2_3(mpi_exactSum_and_bicgstab_match_serial mpiExactSum 60 "exact reductions ok")
 
 # The hard suite's small self-gravitating polytrope on 2 and 3 processes against the serial run
 # (check_mpi_selfGravity.sh: energy conservation, the final state, at θ = 0.5 and fully opened).

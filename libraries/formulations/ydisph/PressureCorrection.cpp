@@ -3,114 +3,101 @@
 #include "core/FieldNames.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourList.hpp"
+#include "parallel/BiCGSTAB.hpp"
 #include "parallel/Collective.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/Sparse>
-
-#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
 
 namespace shizuku {
 
 namespace {
 
-using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+// BiCGSTAB's iteration cap. A diagonal preconditioner measured cheaper than an incomplete LU
+// here: the factorisation cost more than the iterations it saved (25-30 iterations against 2-6,
+// at 5-10 times the time per solve), and it would not split between processes.
+constexpr int maxLinearIterations = 200;
 
-// One entry of A, its row and column the serial run's storage indices.
-struct Entry {
-    std::uint64_t row, col;
-    double value;
-};
-
-// The entries of this process's rows of A = I - K D, row by row in storage order: 1 - W_ii D_i
-// on the diagonal, then -W_ij(h_i) D_j for each neighbour within H_i in row order (a periodic
-// image in its owner's column). `dYdp(col)`: D of the particle with that serial index.
-template <class DOf>
-std::vector<Entry> correctionEntries(const StepContext& ctx, const parallel::Collective& ranks,
-                                     const std::vector<double>& invH, const std::vector<double>& dYdpLocal, DOf dYdp) {
-    const Particles& p = ctx.particles;
-    const std::size_t n = p.size();
-    const int dim = p.dim();
-    const double* x[3] = {p.component(field::position, 0), p.component(field::position, 1),
-                          p.component(field::position, 2)};
-    std::vector<Entry> entries;
-    entries.reserve(ctx.pairs.pairs() + n);
-    withKernel(ctx.kernel, dim, [&]<class K, int D>() {
-        RowReader rows(ctx.pairs);
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::uint64_t row = ranks.serialIndex(p, i);
-            entries.push_back({row, row, 1.0 - kernelW<K, D>(0.0, invH[i]) * dYdpLocal[i]});
-            for (const std::size_t j : rows(i)) {
-                double r2 = 0;
-                for (int k = 0; k < D; ++k) r2 += (x[k][i] - x[k][j]) * (x[k][i] - x[k][j]);
-                if (!(r2 * invH[i] * invH[i] < 1.0)) continue; // outside H_i: no term in p_i
-                const std::uint64_t col = ranks.serialIndex(p, j);
-                entries.push_back({row, col, -kernelW<K, D>(std::sqrt(r2), invH[i]) * dYdp(col)});
+// This process's rows of A = I - K D, without forming A:
+//   (A x)_i = x_i - Σ_j W_ij(h_i) (D x)_j
+// over particle i itself and then its neighbours within H_i, in row order. The row order is the
+// serial run's on any number of processes (parallel/README.md), so each row's sum is the serial
+// run's bits. A periodic image stands for its owner (its column is the owner's); a remote ghost
+// holds its owner's (D x) from the halo, refreshed at every product.
+class CorrectionOperator final : public parallel::DistributedOperator {
+public:
+    CorrectionOperator(const StepContext& ctx, const parallel::Collective& ranks, const std::vector<double>& invH,
+                       const std::vector<double>& dYdp)
+        : p_(ctx.particles), ranks_(ranks), dYdp_(dYdp), n_(ctx.particles.size()), dx_(ctx.particles.total(), 0.0) {
+        const Particles& p = p_;
+        const int dim = p.dim();
+        const double* x[3] = {p.component(field::position, 0), p.component(field::position, 1),
+                              p.component(field::position, 2)};
+        start_.reserve(n_ + 1);
+        column_.reserve(ctx.pairs.pairs() + n_);
+        weight_.reserve(ctx.pairs.pairs() + n_);
+        withKernel(ctx.kernel, dim, [&]<class K, int D>() {
+            RowReader rows(ctx.pairs);
+            for (std::size_t i = 0; i < n_; ++i) {
+                start_.push_back(column_.size());
+                column_.push_back(static_cast<std::uint32_t>(i));
+                weight_.push_back(kernelW<K, D>(0.0, invH[i]));
+                for (const std::size_t j : rows(i)) {
+                    double r2 = 0;
+                    for (int k = 0; k < D; ++k) r2 += (x[k][i] - x[k][j]) * (x[k][i] - x[k][j]);
+                    if (!(r2 * invH[i] * invH[i] < 1.0)) continue; // outside H_i: no term in p_i
+                    column_.push_back(static_cast<std::uint32_t>(standsFor(j)));
+                    weight_.push_back(kernelW<K, D>(std::sqrt(r2), invH[i]));
+                }
             }
+            start_.push_back(column_.size());
+        });
+        // The preconditioner: 1 / A_ii, A_ii = 1 - Σ W_ii D_i over i itself and its own images.
+        inverseDiagonal_.resize(n_);
+        for (std::size_t i = 0; i < n_; ++i) {
+            double a = 1;
+            for (std::size_t k = start_[i]; k < start_[i + 1]; ++k) {
+                if (column_[k] == i) a -= weight_[k] * dYdp[i];
+            }
+            inverseDiagonal_[i] = a != 0 ? 1 / a : 1;
         }
-    });
-    return entries;
-}
-
-Matrix assemble(const std::vector<Entry>& entries, std::size_t n) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(entries.size());
-    for (const Entry& e : entries) {
-        triplets.emplace_back(static_cast<Eigen::Index>(e.row), static_cast<Eigen::Index>(e.col), e.value);
     }
-    Matrix a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-    a.setFromTriplets(triplets.begin(), triplets.end()); // sums an owner's several images, in row order
-    return a;
-}
 
-PressureCorrectionSolve solve(const Matrix& a, const std::vector<double>& rhs, double tolerance,
-                              std::vector<double>& delta) {
-    // A is not symmetric (W_ij(h_i) ≠ W_ji(h_j)): BiCGSTAB. A diagonal preconditioner measured
-    // cheaper than an incomplete LU here: the factorisation cost more than the iterations it saved
-    // (25-30 iterations against 2-6, at 5-10 times the time per solve).
-    Eigen::BiCGSTAB<Matrix, Eigen::DiagonalPreconditioner<double>> solver;
-    solver.setTolerance(tolerance);
-    solver.setMaxIterations(200);
-    solver.compute(a);
-    const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), static_cast<Eigen::Index>(rhs.size()));
-    delta.resize(rhs.size());
-    Eigen::Map<Eigen::VectorXd> d(delta.data(), static_cast<Eigen::Index>(delta.size()));
-    d = solver.solve(b);
-    return {static_cast<int>(solver.iterations()), solver.error()};
-}
+    std::size_t rows() const override { return n_; }
+    const std::vector<double>& inverseDiagonal() const { return inverseDiagonal_; }
 
-// A distributed run: every process's rows and right-hand sides on every process, in the serial
-// run's order, so that each solves the serial run's system with the serial run's arithmetic
-// (BiCGSTAB's dot products are Eigen's vectorised sums over the whole vector: a distributed
-// iteration would add them in another order) and keeps δ of its own particles.
-PressureCorrectionSolve solveGathered(const StepContext& ctx, const parallel::Collective& ranks,
-                                      const std::vector<double>& invH, const std::vector<double>& dYdp,
-                                      const std::vector<double>& rhs, double tolerance, std::vector<double>& delta) {
-    const Particles& p = ctx.particles;
-    const std::size_t n = p.size();
-    struct Own {
-        std::uint64_t index;
-        double dYdp, rhs;
-    };
-    std::vector<Own> mine(n);
-    for (std::size_t i = 0; i < n; ++i) mine[i] = {ranks.serialIndex(p, i), dYdp[i], rhs[i]};
-    const std::vector<Own> all = ranks.allgather(mine);
-    std::vector<double> dYdpAll(all.size()), rhsAll(all.size());
-    for (const Own& o : all) {
-        dYdpAll[o.index] = o.dYdp;
-        rhsAll[o.index] = o.rhs;
+    void multiply(std::span<const double> x, std::span<double> y) override {
+        for (std::size_t i = 0; i < n_; ++i) dx_[i] = dYdp_[i] * x[i];
+        ranks_.toRemoteGhosts(p_, dx_);
+        for (std::size_t i = 0; i < n_; ++i) {
+            double sum = x[i];
+            for (std::size_t k = start_[i]; k < start_[i + 1]; ++k) sum -= weight_[k] * dx_[column_[k]];
+            y[i] = sum;
+        }
     }
-    std::vector<Entry> entries =
-        ranks.allgather(correctionEntries(ctx, ranks, invH, dYdp, [&](std::uint64_t c) { return dYdpAll[c]; }));
-    // Each process's rows are in serial order: a stable sort by row restores the serial sequence.
-    std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.row < b.row; });
-    std::vector<double> deltaAll;
-    const PressureCorrectionSolve s = solve(assemble(entries, all.size()), rhsAll, tolerance, deltaAll);
-    delta.resize(n);
-    for (std::size_t i = 0; i < n; ++i) delta[i] = deltaAll[mine[i].index];
-    return s;
-}
+
+    void sumOverProcesses(std::span<ExactSum> sums) const override { ranks_.sum(sums); }
+
+private:
+    // The slot whose (D x) slot j reads: a real particle's own, a periodic image's owner's, a
+    // remote ghost's own (its owner's value, sent by the halo).
+    std::size_t standsFor(std::size_t j) const {
+        if (j < n_) return j;
+        const std::size_t owner = p_.ghostOwner(j);
+        return owner == Particles::remoteOwner ? j : owner;
+    }
+
+    const Particles& p_;
+    const parallel::Collective& ranks_;
+    const std::vector<double>& dYdp_;
+    std::size_t n_;
+    std::vector<std::size_t> start_;    // row i's terms: [start_[i], start_[i + 1])
+    std::vector<std::uint32_t> column_; // per term: the slot of dx_ it reads (above)
+    std::vector<double> weight_;        // per term: W_ij(h_i)
+    std::vector<double> inverseDiagonal_;
+    std::vector<double> dx_; // D x per slot: the real particles' own, the remote ghosts' from the halo
+};
 
 } // namespace
 
@@ -118,10 +105,10 @@ PressureCorrectionSolve solvePressureCorrection(const StepContext& ctx, const st
                                                 const std::vector<double>& dYdp, const std::vector<double>& rhs,
                                                 double tolerance, std::vector<double>& delta) {
     const parallel::Collective ranks(ctx.distribution);
-    if (ranks.distributed()) return solveGathered(ctx, ranks, invH, dYdp, rhs, tolerance, delta);
-    const std::vector<Entry> entries =
-        correctionEntries(ctx, ranks, invH, dYdp, [&](std::uint64_t c) { return dYdp[c]; });
-    return solve(assemble(entries, ctx.particles.size()), rhs, tolerance, delta);
+    CorrectionOperator a(ctx, ranks, invH, dYdp);
+    delta.resize(ctx.particles.size());
+    const parallel::KrylovSolve s = parallel::bicgstab(a, a.inverseDiagonal(), rhs, tolerance, maxLinearIterations, delta);
+    return {s.iterations, s.residual};
 }
 
 } // namespace shizuku

@@ -12,6 +12,11 @@
 // the fixed point barely touches, are removed in one step; errors that vary from particle to
 // particle, which the fixed point already removes, are removed as before. For the ideal gas
 // (Γ_u = 1, D = 0) the step is the fixed point itself.
+//
+// The system is solved by BiCGSTAB with a diagonal preconditioner (parallel/BiCGSTAB.hpp) over
+// this process's rows: its products read the remote ghosts' D δ through the halo, its dot
+// products are exact sums reduced over the processes, so a distributed run's solve, iteration
+// count and residual are the serial run's bit for bit, at O(N/P + halo) work per process.
 #include "sph/StepContext.hpp"
 
 #include <vector>
@@ -23,9 +28,11 @@ struct PressureCorrectionSolve {
     double residual = 0;    // its relative residual |A δ - H| / |H| at the end
 };
 
-// Solves (I - K D) δ = rhs over the real particles to the relative residual `tolerance`. `dYdp` and `rhs` have one entry per real
-// particle; a ghost neighbour stands for its owner (its column is the owner's). `invH` holds 1/H
-// of every particle (real and ghost), as kernelSum leaves it.
+// Solves (I - K D) δ = rhs over the real particles to the relative residual `tolerance` (at most
+// 200 iterations). `dYdp` and `rhs` have one entry per real particle; a ghost neighbour stands for
+// its owner (its column is the owner's). `invH` holds 1/H of every particle (real and ghost), as
+// kernelSum leaves it. A distributed run (ctx.distribution) solves together: every process calls
+// it at the same time with its own particles.
 PressureCorrectionSolve solvePressureCorrection(const StepContext& ctx, const std::vector<double>& invH,
                                                 const std::vector<double>& dYdp, const std::vector<double>& rhs,
                                                 double tolerance, std::vector<double>& delta);

@@ -56,8 +56,9 @@ public:
             dudt[i] -= r;
             power[i] = -(m[i] * r);
         }
-        // Over every process of a distributed run, in the serial order: the serial run's ledger.
-        ledger_.record(ctx.time, parallel::Collective(ctx.distribution).sumInSerialOrder(power));
+        // Exact over every process of a distributed run (core/ExactSum.hpp): the serial run's
+        // ledger bit for bit, whatever the order of the terms.
+        ledger_.record(ctx.time, parallel::Collective(ctx.distribution).sum(power));
     }
     double maxTimestep(const StepContext& ctx) const override {
         const Particles& p = ctx.particles;
@@ -76,7 +77,7 @@ public:
 private:
     double rate_, a_, b_, uFloor_, factor_;
     EnergyLedger ledger_;
-    std::vector<double> power_; // scratch of addRates: the particles' power terms, summed in the serial order
+    std::vector<double> power_; // scratch of addRates: the particles' power terms, summed exactly
 };
 
 SHIZUKU_REGISTER(effectRegistry(),

@@ -33,8 +33,9 @@ public:
             dudt[i] += rate_;
             power[i] = m[i] * rate_;
         }
-        // Over every process of a distributed run, in the serial order: the serial run's ledger.
-        ledger_.record(ctx.time, parallel::Collective(ctx.distribution).sumInSerialOrder(power));
+        // Exact over every process of a distributed run (core/ExactSum.hpp): the serial run's
+        // ledger bit for bit, whatever the order of the terms.
+        ledger_.record(ctx.time, parallel::Collective(ctx.distribution).sum(power));
     }
     double potentialEnergy(const Particles&) const override { return -ledger_.injected(); }
     double injected() const { return ledger_.injected(); }
@@ -42,7 +43,7 @@ public:
 private:
     double rate_;
     EnergyLedger ledger_;
-    std::vector<double> power_; // scratch of addRates: the particles' power terms, summed in the serial order
+    std::vector<double> power_; // scratch of addRates: the particles' power terms, summed exactly
 };
 
 SHIZUKU_REGISTER(effectRegistry(),
