@@ -1,5 +1,6 @@
 #include "parallel/BiCGSTAB.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -13,11 +14,29 @@ namespace {
 
 using Vector = std::vector<double>;
 
-// The dot products of several pairs of vectors over every process, in one reduction.
+// The dot products of several pairs of vectors over every process, in one reduction. Long
+// vectors are shared between the threads in chunks, each thread adding into its own
+// accumulators: exact sums, so the bits do not depend on the thread count either.
 template <std::size_t N>
 std::array<double, N> dots(const DistributedOperator& a, const std::array<std::pair<const Vector*, const Vector*>, N>& pairs) {
+    constexpr std::size_t chunk = 4096;
+    const std::size_t n = pairs[0].first->size();
+    const std::size_t chunks = (n + chunk - 1) / chunk;
     std::array<ExactSum, N> sums;
-    for (std::size_t k = 0; k < N; ++k) sums[k].addProducts(*pairs[k].first, *pairs[k].second);
+#pragma omp parallel if (chunks > 1)
+    {
+        std::array<ExactSum, N> mine;
+#pragma omp for schedule(static)
+        for (std::size_t c = 0; c < chunks; ++c) {
+            const std::size_t begin = c * chunk, count = std::min(chunk, n - begin);
+            for (std::size_t k = 0; k < N; ++k) {
+                mine[k].addProducts(std::span<const double>(pairs[k].first->data() + begin, count),
+                                    std::span<const double>(pairs[k].second->data() + begin, count));
+            }
+        }
+#pragma omp critical(shizukuBiCGSTABDots)
+        for (std::size_t k = 0; k < N; ++k) sums[k].add(mine[k]);
+    }
     a.sumOverProcesses(sums);
     std::array<double, N> values{};
     for (std::size_t k = 0; k < N; ++k) values[k] = sums[k].value();

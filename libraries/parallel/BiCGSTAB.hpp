@@ -10,7 +10,9 @@
 // processes as integers and rounded once. So a dot product does not depend on how the rows are
 // shared or in which order they are added, the vector updates are element by element, and a
 // product A x is each row's own sum: given the same rows in the same order, every iterate, the
-// iteration count and the residual are the same bits on one process or many.
+// iteration count and the residual are the same bits on one process or many, and with any
+// number of threads (long vectors' dot products are shared between them in chunks, each into
+// its own exact accumulator).
 //
 // The iteration is Eigen's (Eigen/src/IterativeLinearSolvers/BiCGSTAB.h, which this replaces):
 // x0 = 0, stop when |r|² <= tol² |b|² or after maxIterations, a restart with r0 = r when

@@ -67,9 +67,11 @@ public:
     std::size_t rows() const override { return n_; }
     const std::vector<double>& inverseDiagonal() const { return inverseDiagonal_; }
 
+    // Each row's sum is its own, so threads (for many rows) change no bit.
     void multiply(std::span<const double> x, std::span<double> y) override {
         for (std::size_t i = 0; i < n_; ++i) dx_[i] = dYdp_[i] * x[i];
         ranks_.toRemoteGhosts(p_, dx_);
+#pragma omp parallel for schedule(static) if (n_ > 4096)
         for (std::size_t i = 0; i < n_; ++i) {
             double sum = x[i];
             for (std::size_t k = start_[i]; k < start_[i + 1]; ++k) sum -= weight_[k] * dx_[column_[k]];

@@ -9,7 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <omp.h>
 #include <vector>
 
 using namespace shizuku;
@@ -111,6 +114,28 @@ TEST(BiCGSTAB, SolvesANonsymmetricSystemAsEigenDoes) {
     std::vector<double> difference(900), eigenX(xe.data(), xe.data() + 900);
     for (std::size_t i = 0; i < 900; ++i) difference[i] = x[i] - eigenX[i];
     EXPECT_LT(norm(difference) / norm(eigenX), 1e-9);
+}
+
+TEST(BiCGSTAB, TheSameBitsWithOneAndTwoThreads) {
+    // 4900 rows: the dot products are shared between the threads in chunks of 4096.
+    const Matrix a = convectionDiffusion(70);
+    const std::vector<double> b = rightHandSide(4900);
+    Rows rows(a);
+    auto solve = [&](int threads) {
+        omp_set_num_threads(threads);
+        std::vector<double> x(4900);
+        const parallel::KrylovSolve s = parallel::bicgstab(rows, rows.inverseDiagonal(), b, 1e-10, 300, x);
+        return std::make_pair(s, x);
+    };
+    const auto [one, xOne] = solve(1);
+    const auto [two, xTwo] = solve(2);
+    omp_set_num_threads(1);
+    EXPECT_GT(one.iterations, 5);
+    EXPECT_EQ(one.iterations, two.iterations);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(one.residual), std::bit_cast<std::uint64_t>(two.residual));
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < xOne.size(); ++i) differ += std::bit_cast<std::uint64_t>(xOne[i]) != std::bit_cast<std::uint64_t>(xTwo[i]);
+    EXPECT_EQ(differ, 0u);
 }
 
 TEST(BiCGSTAB, StopsAtItsIterationCap) {
