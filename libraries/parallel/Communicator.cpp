@@ -200,6 +200,10 @@ std::vector<char> Communicator::alltoallv(std::span<const char> send, const std:
     std::vector<char> in(total);
     MPI_Alltoallv(send.data(), sc.data(), sd.data(), MPI_BYTE, in.data(), rc.data(), rd.data(), MPI_BYTE, MPI_COMM_WORLD);
     return in;
+void Communicator::sum(std::span<std::int64_t> v) const {
+    if (size_ == 1) return;
+    checkSize(v.size());
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
 }
 
 #else // one process
@@ -233,6 +237,7 @@ std::vector<char> Communicator::alltoallv(std::span<const char> send, const std:
     recvBytes = sendBytes;
     return {send.begin(), send.end()};
 }
+void Communicator::sum(std::span<std::int64_t>) const {}
 
 #endif
 

@@ -87,6 +87,12 @@ add_executable(mpiDistributedSort DistributedSortMpi.cpp)
 target_link_libraries(mpiDistributedSort PRIVATE Shizuku::parallel)
 mpi_program_tests(mpi_distributedSort mpiDistributedSort 60 "distributed sort ok")
 
+# Order-free reductions (ExactSumMpi.cpp): Collective's exact sum and the distributed BiCGSTAB give
+# the one-process bits on 1, 2 and 3 processes.
+add_executable(mpiExactSum ExactSumMpi.cpp)
+target_link_libraries(mpiExactSum PRIVATE Shizuku::parallel)
+mpi_program_tests(mpi_exactSum_and_bicgstab_match_serial mpiExactSum 60 "exact reductions ok")
+
 # The hard suite's small self-gravitating polytrope on 2 and 3 processes against the serial run
 # (check_mpi_selfGravity.sh: energy conservation, the final state, at θ = 0.5 and fully opened).
 add_test(NAME mpi_selfGravity_polytrope_matches_serial
