@@ -158,6 +158,20 @@ void Communicator::abort(int code) const {
     std::exit(code);
 }
 
+namespace {
+constexpr int pointToPointTag = 71; // the only point-to-point messages: the start-up's shares
+}
+void Communicator::send(int to, const void* data, std::size_t bytes) const {
+    if (to == rank_ || to < 0 || to >= size_) throw std::logic_error("Communicator::send to an invalid rank");
+    checkSize(bytes);
+    MPI_Send(data, static_cast<int>(bytes), MPI_BYTE, to, pointToPointTag, MPI_COMM_WORLD);
+}
+void Communicator::receive(int from, void* data, std::size_t bytes) const {
+    if (from == rank_ || from < 0 || from >= size_) throw std::logic_error("Communicator::receive from an invalid rank");
+    checkSize(bytes);
+    MPI_Recv(data, static_cast<int>(bytes), MPI_BYTE, from, pointToPointTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+}
+
 #else // one process
 
 MpiSession::MpiSession(int&, char**&) {}
@@ -181,6 +195,12 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
 void Communicator::broadcast(std::vector<char>&) const {}
 std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& mine) const { return {mine}; }
 void Communicator::abort(int code) const { std::exit(code); }
+void Communicator::send(int, const void*, std::size_t) const {
+    throw std::logic_error("Communicator::send in a single process");
+}
+void Communicator::receive(int, void*, std::size_t) const {
+    throw std::logic_error("Communicator::receive in a single process");
+}
 
 #endif
 

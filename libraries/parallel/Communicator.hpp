@@ -60,6 +60,13 @@ public:
         return v;
     }
 
+    // Point to point, for the start-up's scatter of shares (ScatterShares.hpp): `bytes` (at most
+    // 2 GiB; the caller sends large arrays in chunks) to rank `to`, or from rank `from` into `data`,
+    // which the receiver sized. Messages between two ranks arrive in the order they were sent.
+    // A single process has no other rank: both throw std::logic_error.
+    void send(int to, const void* data, std::size_t bytes) const;
+    void receive(int from, void* data, std::size_t bytes) const;
+
 private:
     friend class MpiSession;
     int rank_ = 0, size_ = 1;

@@ -75,18 +75,10 @@ std::uint64_t imageKey(std::uint64_t ownerKey, const std::array<double, 3>& shif
 DistributedSearch::DistributedSearch(const Communicator& comm, double imbalanceThreshold)
     : comm_(comm), decomposition_(imbalanceThreshold) {}
 
-void DistributedSearch::keepShare(Particles& p) {
-    const std::size_t n = p.size();
-    const auto r = static_cast<std::size_t>(comm_.rank()), s = static_cast<std::size_t>(comm_.size());
-    const std::size_t begin = n * r / s, end = n * (r + 1) / s;
+void DistributedSearch::keepShare(Particles& p, std::size_t first) {
     p.clearGhosts();
-    std::vector<std::size_t> keep(n);
-    std::iota(keep.begin(), keep.end(), 0);
-    std::rotate(keep.begin(), keep.begin() + begin, keep.end()); // share first, then the rest
-    p.permute(keep);
-    p.resize(end - begin);
-    keys_.resize(end - begin);
-    for (std::size_t i = 0; i < keys_.size(); ++i) keys_[i] = realKey(begin + i);
+    keys_.resize(p.size());
+    for (std::size_t i = 0; i < keys_.size(); ++i) keys_[i] = realKey(first + i);
 }
 
 CellGrid::Bounds DistributedSearch::uniteBounds(const CellGrid::Bounds& local, int dim) const {

@@ -31,9 +31,10 @@ class DistributedSearch final : public SearchDistribution {
 public:
     DistributedSearch(const Communicator& comm, double imbalanceThreshold);
 
-    // p holds every particle in the serial run's storage order (each process read the same
-    // file): keeps this process's contiguous share of that order; the next prepare() migrates.
-    void keepShare(Particles& p);
+    // p holds this process's contiguous share of the serial run's storage order, from serial
+    // index `first` (scatterShares, ScatterShares.hpp: the root read the file and sent it):
+    // takes their keys; the next prepare() migrates.
+    void keepShare(Particles& p, std::size_t first);
     // After Particles::updateGhosts(names): the owners send those fields to their remote ghosts.
     void exchange(Particles& p, const std::vector<std::string>& names);
     // Individual time steps: `remember` keeps what each exchange sent (HaloChanges.hpp), and with

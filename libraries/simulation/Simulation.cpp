@@ -30,24 +30,13 @@ Simulation::Simulation(const Case& c)
     : case_(c), pipeline_(c), particles_(pipeline_.dim()),
       evaluator_(pipeline_, particles_, timers_, clock_, c.dir() / "crash") {
     pipeline_.declareFields(particles_);
-    if (!readCheckpointIfRestarting()) readInitialParticles();
+    const std::size_t first = readStart();
     // After the fields exist: probes check the names they sample.
     functions_ = RunFunctions::fromCase(c, pipeline_.domain(), particles_);
-    distribute();
+    distribute(first);
 }
 
 Simulation::~Simulation() = default;
-
-void Simulation::distribute() {
-    const parallel::Communicator& comm = parallel::Communicator::world();
-    if (!comm.distributed()) return;
-    distributed_ = std::make_unique<parallel::DistributedSearch>(comm, pipeline_.control().rebalanceThreshold);
-    // Every process read the same particles, in the serial run's order: each keeps its share,
-    // and the first neighbour search deals them out along the curve.
-    distributed_->keepShare(particles_);
-    evaluator_.distribute(distributed_.get());
-    spdlog::info("Distributed run: {} processes (libraries/parallel/README.md)", comm.size());
-}
 
 const Particles& Simulation::whole(Particles& scratch) const {
     if (!distributed_) return particles_;

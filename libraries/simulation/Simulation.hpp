@@ -75,17 +75,25 @@ public:
     const parallel::DistributedSearch* distributed() const { return distributed_.get(); }
 
 private:
+    // Start-up (SimulationStartup.cpp): the root alone reads the checkpoint (startFrom:
+    // latestTime) or else the initial particles; under mpirun each process then receives its
+    // share and the run state. Returns the serial index of this process's first particle.
+    std::size_t readStart();
     void readInitialParticles();
-    void distribute(); // under mpirun: refuse what is not distributed, keep this process's share
+    void shareRunState(std::optional<CheckpointState>& restart); // the root's clock and checkpoint state
+    void distribute(std::size_t first); // under mpirun: the search over this process's share
     bool writesFiles() const { return !distributed_ || distributed_->communicator().root(); }
     // The real particles as the serial run stores them: on the root of a distributed run every
     // process's, gathered in the serial order; elsewhere none; serial: the particles themselves.
     const Particles& whole(Particles& scratch) const;
     void openSeries();
 
-    // Restart (defined in Checkpoint.cpp). restart_ holds what the checkpoint said when the run
+    // Restart (SimulationRestart.cpp). restart_ holds what the checkpoint said when the run
     // continues one (startFrom: latestTime); the particles and the clock were read from it.
-    bool readCheckpointIfRestarting();
+    // The root (or the serial run) reads the checkpoint into the particles and checks that the
+    // integrator takes its state; every process then resumes from that state.
+    std::optional<CheckpointState> readCheckpointIfRestarting();
+    void resumeFrom(const CheckpointState& state);
     void restoreSchedule(double& nextWrite, double& nextCheckpoint) const;
     // Opens the series of a run continued from a checkpoint (cut back to what it listed then)
     // and says true: such a run writes no output at its start, the run before it did.

@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "io/PvdSeries.hpp"
+#include "parallel/Communicator.hpp"
 #include "simulation/Checkpoint.hpp"
 #include "simulation/Simulation.hpp"
 
@@ -15,34 +16,41 @@ namespace shizuku {
 namespace fs = std::filesystem;
 
 
-bool Simulation::readCheckpointIfRestarting() {
+std::optional<CheckpointState> Simulation::readCheckpointIfRestarting() {
     const RunControl& control = pipeline_.control();
-    if (control.startFrom != "latestTime") return false;
+    if (control.startFrom != "latestTime") return std::nullopt;
     const fs::path file = case_.file(checkpointPath({}).string()); // confined: checkpoint/ may be a link
     std::error_code ec;
     if (!fs::exists(file, ec)) {
         spdlog::warn("startFrom latestTime: there is no checkpoint '{}' yet; starting from {}", file.string(),
                      control.initialParticles);
-        return false;
+        return std::nullopt;
     }
-    restart_ = readCheckpoint(file, particles_, pipeline_.materials().size());
-    clock_.time = restart_->time;
-    clock_.steps = restart_->steps;
-    outputIndex_ = static_cast<int>(restart_->outputIndex);
-    initialTotals_ = restart_->initialTotals;
+    CheckpointState state = readCheckpoint(file, particles_, pipeline_.materials().size());
     try {
-        pipeline_.integrator().restoreState(restart_->integratorState);
+        pipeline_.integrator().restoreState(state.integratorState);
     } catch (const std::runtime_error& e) {
         throw InputError(file.string(), 0, "", e.what());
     }
+    spdlog::info("Restart from {} at t = {:.17g}, step {}", file.string(), state.time, state.steps);
+    return state;
+}
+
+void Simulation::resumeFrom(const CheckpointState& state) {
+    restart_ = state;
+    clock_.time = state.time;
+    clock_.steps = state.steps;
+    outputIndex_ = static_cast<int>(state.outputIndex);
+    initialTotals_ = state.initialTotals;
+    // The root restored the integrator when it read the file (readCheckpointIfRestarting); the
+    // other processes take the same state, which the root's integrator accepted.
+    if (!parallel::Communicator::world().root()) pipeline_.integrator().restoreState(state.integratorState);
     // The stored rates are those of the last evaluation, which the next step's first half-kick
     // uses: evaluating them again (at the corrected rather than the predicted velocity, from a
     // re-solved h) would change the run. So the run is not started again: the formulation and
     // the effects resume from the stored state instead.
     evaluator_.resume(clock_.time);
     started_ = true;
-    spdlog::info("Restart from {} at t = {:.17g}, step {}", file.string(), clock_.time, clock_.steps);
-    return true;
 }
 
 void Simulation::restoreSchedule(double& nextWrite, double& nextCheckpoint) const {

@@ -50,18 +50,24 @@ add_test(NAME mpi_accepts_every_model
 shizuku_test_properties(mpi_accepts_every_model PROPERTIES LABELS mpi TIMEOUT 120
   PASS_REGULAR_EXPRESSION "every model accepted")
 
+# mpi_program_on_1_2_3(<test name> <target> <timeout> <what it prints when it passed>): the
+# program under mpirun on 1, 2 and 3 processes, tests <test name>_np1 to _np3.
+function(mpi_program_on_1_2_3 NAME TARGET TIMEOUT PASS)
+  foreach(np 1 2 3)
+    add_test(NAME ${NAME}_np${np}
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np ${np}
+              $<TARGET_FILE:${TARGET}>)
+    shizuku_test_properties(${NAME}_np${np} PROPERTIES LABELS mpi TIMEOUT ${TIMEOUT}
+      ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "${PASS}")
+  endforeach()
+endfunction()
+
 # selfGravity across processes: the tree's forces against the direct sum and, fully opened,
 # against the serial run's (SelfGravityForcesMpi.cpp), on 1, 2 and 3 processes.
 add_executable(mpiSelfGravityForces SelfGravityForcesMpi.cpp)
 target_link_libraries(mpiSelfGravityForces PRIVATE Shizuku::physics)
 target_include_directories(mpiSelfGravityForces PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/selfGravity)
-foreach(np 1 2 3)
-  add_test(NAME mpi_selfGravity_forces_np${np}
-    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1 -np ${np}
-            $<TARGET_FILE:mpiSelfGravityForces>)
-  shizuku_test_properties(mpi_selfGravity_forces_np${np} PROPERTIES LABELS mpi TIMEOUT 120
-    ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "selfGravity forces ok")
-endforeach()
+mpi_program_on_1_2_3(mpi_selfGravity_forces mpiSelfGravityForces 120 "selfGravity forces ok")
 
 # The hard suite's small self-gravitating polytrope on 2 and 3 processes against the serial run
 # (check_mpi_selfGravity.sh: energy conservation, the final state, at θ = 0.5 and fully opened).
@@ -70,3 +76,22 @@ add_test(NAME mpi_selfGravity_polytrope_matches_serial
           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/mpi-runs/selfGravityPolytrope 0.3)
 shizuku_test_properties(mpi_selfGravity_polytrope_matches_serial PROPERTIES LABELS mpi TIMEOUT 300
   PASS_REGULAR_EXPRESSION "selfGravity polytrope ok")
+
+# The start-up read (libraries/parallel/ScatterShares.hpp, RootOnly.hpp): the root's particles
+# scattered in shares, in pieces down to 5 bytes, and the root's errors on every process
+# (StartupScatterMpi.cpp), on 1, 2 and 3 processes.
+add_executable(mpiStartupScatter StartupScatterMpi.cpp)
+target_link_libraries(mpiStartupScatter PRIVATE Shizuku::parallel)
+mpi_program_on_1_2_3(mpi_startup_scatter mpiStartupScatter 60 "startup scatter ok")
+
+# The same through sphSolve (check_mpi_startup.sh): every process holds its share right after
+# start-up, from the initial particles (3 processes) and from the checkpoint (2); a missing or
+# truncated initial file and a corrupted checkpoint end every process of mpirun -np 2 with the
+# serial run's message and exit code, without a hang.
+foreach(mode shares brokenFiles)
+  add_test(NAME mpi_startup_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_startup.sh ${CMAKE_BINARY_DIR}/bin ${MPIEXEC_EXECUTABLE}
+            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/mpi-runs/startup_${mode} ${mode})
+  shizuku_test_properties(mpi_startup_${mode} PROPERTIES LABELS mpi TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "startup ${mode} ok")
+endforeach()

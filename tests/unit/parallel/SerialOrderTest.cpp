@@ -48,7 +48,7 @@ TEST(SerialOrder, ASearchDistributedOverOneProcessBuildsTheSerialRows) {
     const std::vector<Vec> x = makeCloud(d, 600, Cloud::Clustered, rng);
     Particles serial = makeParticles(2, x), distributed = makeParticles(2, x);
     parallel::DistributedSearch part(parallel::Communicator::world(), 0.1);
-    part.keepShare(distributed);
+    part.keepShare(distributed, 0);
     NeighbourSearch a, b;
     b.distribute(&part);
     for (int build = 0; build < 2; ++build) { // the second from the order the first left
