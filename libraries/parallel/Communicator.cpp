@@ -200,10 +200,24 @@ std::vector<char> Communicator::alltoallv(std::span<const char> send, const std:
     std::vector<char> in(total);
     MPI_Alltoallv(send.data(), sc.data(), sd.data(), MPI_BYTE, in.data(), rc.data(), rd.data(), MPI_BYTE, MPI_COMM_WORLD);
     return in;
+}
 void Communicator::sum(std::span<std::int64_t> v) const {
     if (size_ == 1) return;
     checkSize(v.size());
     MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+}
+namespace {
+constexpr int pointToPointTag = 71; // the only point-to-point messages: the start-up's shares
+}
+void Communicator::send(int to, const void* data, std::size_t bytes) const {
+    if (to == rank_ || to < 0 || to >= size_) throw std::logic_error("Communicator::send to an invalid rank");
+    checkSize(bytes);
+    MPI_Send(data, static_cast<int>(bytes), MPI_BYTE, to, pointToPointTag, MPI_COMM_WORLD);
+}
+void Communicator::receive(int from, void* data, std::size_t bytes) const {
+    if (from == rank_ || from < 0 || from >= size_) throw std::logic_error("Communicator::receive from an invalid rank");
+    checkSize(bytes);
+    MPI_Recv(data, static_cast<int>(bytes), MPI_BYTE, from, pointToPointTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
 }
 
 #else // one process
@@ -238,6 +252,12 @@ std::vector<char> Communicator::alltoallv(std::span<const char> send, const std:
     return {send.begin(), send.end()};
 }
 void Communicator::sum(std::span<std::int64_t>) const {}
+void Communicator::send(int, const void*, std::size_t) const {
+    throw std::logic_error("Communicator::send in a single process");
+}
+void Communicator::receive(int, void*, std::size_t) const {
+    throw std::logic_error("Communicator::receive in a single process");
+}
 
 #endif
 

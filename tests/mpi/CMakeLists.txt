@@ -100,3 +100,22 @@ add_test(NAME mpi_selfGravity_polytrope_matches_serial
           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/mpi-runs/selfGravityPolytrope 0.3)
 shizuku_test_properties(mpi_selfGravity_polytrope_matches_serial PROPERTIES LABELS mpi TIMEOUT 300
   PASS_REGULAR_EXPRESSION "selfGravity polytrope ok")
+
+# The start-up read (libraries/parallel/ScatterShares.hpp, RootOnly.hpp): the root's particles
+# scattered in shares, in pieces down to 5 bytes, and the root's errors on every process
+# (StartupScatterMpi.cpp), on 1, 2 and 3 processes.
+add_executable(mpiStartupScatter StartupScatterMpi.cpp)
+target_link_libraries(mpiStartupScatter PRIVATE Shizuku::parallel)
+mpi_program_tests(mpi_startup_scatter mpiStartupScatter 60 "startup scatter ok")
+
+# The same through sphSolve (check_mpi_startup.sh): every process holds its share right after
+# start-up, from the initial particles (3 processes) and from the checkpoint (2); a missing or
+# truncated initial file and a corrupted checkpoint end every process of mpirun -np 2 with the
+# serial run's message and exit code, without a hang.
+foreach(mode shares brokenFiles)
+  add_test(NAME mpi_startup_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_startup.sh ${CMAKE_BINARY_DIR}/bin ${MPIEXEC_EXECUTABLE}
+            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/mpi-runs/startup_${mode} ${mode})
+  shizuku_test_properties(mpi_startup_${mode} PROPERTIES LABELS mpi TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "startup ${mode} ok")
+endforeach()
