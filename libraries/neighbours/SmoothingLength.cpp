@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace shizuku {
@@ -59,33 +60,22 @@ template <int D> struct MomentScratch {
     }
 };
 
-// The velocity moments of particle i over its compacted candidates (r and the terms of
-// MomentScratch; the pad is at r = 2R with zero terms), at 1/H = invH. The kernel's
-// gradient norm C_D / H^(D+1) is formed as the kernel frame forms it (sph/PairLoop.hpp).
-// MassIsWeight: the terms lack m_j, which is the candidates' h weight `weight` (else unused).
-template <class K, int D, bool MassIsWeight>
-void velocityMoments(const MomentScratch<D>& ms, const double* r, const double* weight, std::size_t count,
-                     double invH, std::size_t i, const VelocityMoments* mom) {
-    double sd = 0, cx = 0, cy = 0, cz = 0;
-    constexpr int T = MomentScratch<D>::T;
-    const double* t = ms.term.data();
-#pragma omp simd reduction(+ : sd, cx, cy, cz)
-    for (std::size_t c = 0; c < count; ++c) {
-        const double invr = r[c] > 0 ? 1.0 / r[c] : 0.0; // r = 0 (two particles at one place): no direction
-        const double w = (MassIsWeight ? weight[c] : 1.0) * kernels::shapeDF<K, D>(r[c] * invH) * invr;
-        sd -= w * t[T * c];
-        if constexpr (D >= 2) cz -= w * t[T * c + 1];
-        if constexpr (D == 3) {
-            cx -= w * t[T * c + 2];
-            cy -= w * t[T * c + 3];
-        }
-    }
+// Σ_j m_j f'(q_j)/r_j (v_ij·r_ij, v_ij×r_ij) over one particle's compacted candidates (the
+// terms of MomentScratch; its pad, at r = 2R, has zero terms): the velocity moments without the
+// kernel's gradient norm.
+struct MomentSums {
+    double divergence = 0, cx = 0, cy = 0, cz = 0;
+};
+
+// The moments of particle i from its sums at 1/H = invH. The kernel's gradient norm C_D / H^(D+1)
+// is formed as the kernel frame forms it (sph/PairLoop.hpp).
+template <class K, int D> void writeMoments(const MomentSums& s, double invH, std::size_t i, const VelocityMoments* mom) {
     double invHD1 = invH * invH;
     if constexpr (D >= 2) invHD1 *= invH;
     if constexpr (D == 3) invHD1 *= invH;
     const double gn = kernels::norm<K, D>() * invHD1;
-    mom->divergence[i] = sd * gn;
-    mom->curl[i] = std::sqrt(cx * cx + cy * cy + cz * cz) * gn;
+    mom->divergence[i] = s.divergence * gn;
+    mom->curl[i] = std::sqrt(s.cx * s.cx + s.cy * s.cy + s.cz * s.cz) * gn;
 }
 
 // Moments: none, or with the mass read from the h weight (standard SPH: w = m, already stored per
@@ -119,6 +109,9 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
     bool needLarger = false;
     const double invEtaD = 1.0 / powD<D>(set.eta);
     const double f0 = kernels::shapeF<K, D>(0.0);
+    // A Newton step of relative size δ leaves an error of order δ², so the evaluation after a step
+    // below sqrt(tolerance) is the last one (its own step is then below the tolerance).
+    const double foldStep = std::sqrt(set.tolerance);
 
     // worst: the lowest unconverged index, the same particle for any thread count.
     std::size_t worst = std::numeric_limits<std::size_t>::max();
@@ -209,21 +202,47 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             // operations, so it has one division per evaluation (1/H, kept in invH for the
             // Newton step) and one per step.
             double invH = 0;
-            auto evaluate = [&](double hh, double& s, double& dsdh) {
+            // With moments (std::true_type; only where Mo asks for them), the same evaluation also
+            // forms the velocity moments' sums at hh into `sums`, for an evaluation that is expected
+            // to be the last: they then share its loop (its f'(q), its loads of r and w) instead of
+            // a loop of their own after the solve.
+            MomentSums sums;
+            double momentsAt = -1; // the h that `sums` belong to
+            auto evaluate = [&]<bool WithMoments = false>(double hh, double& s, double& dsdh,
+                                                          std::bool_constant<WithMoments> = {}) {
                 invH = 1.0 / (gamma * hh);
                 double fs = wi * f0, gs = wi * D * f0; // self term: q = 0
-#pragma omp simd reduction(+ : fs, gs)
+                double sd = 0, cx = 0, cy = 0, cz = 0;
+                constexpr int T = MomentScratch<D>::T;
+                const double* t = ms.term.data();
+#pragma omp simd reduction(+ : fs, gs, sd, cx, cy, cz)
                 for (std::size_t c = 0; c < m; ++c) {
                     const double q = rr[c] * invH;
                     const double fq = kernels::shapeF<K, D>(q);
+                    const double dfq = kernels::shapeDF<K, D>(q);
                     fs += ww[c] * fq;
-                    gs += ww[c] * (D * fq + q * kernels::shapeDF<K, D>(q));
+                    gs += ww[c] * (D * fq + q * dfq);
+                    if constexpr (WithMoments) { // r = 0 (two particles at one place): no direction
+                        const double invr = rr[c] > 0 ? 1.0 / rr[c] : 0.0;
+                        const double wm = (Mo == Moments::massIsWeight ? ww[c] : 1.0) * dfq * invr;
+                        sd -= wm * t[T * c];
+                        if constexpr (D >= 2) cz -= wm * t[T * c + 1];
+                        if constexpr (D == 3) {
+                            cx -= wm * t[T * c + 2];
+                            cy -= wm * t[T * c + 3];
+                        }
+                    }
                 }
                 const double normHD = kernels::norm<K, D>() * powD<D>(invH);
                 s = normHD * fs;
                 dsdh = -gamma * normHD * invH * gs; // ∂s/∂h = γ ∂s/∂H
+                if constexpr (WithMoments) {
+                    sums = {sd, cx, cy, cz};
+                    momentsAt = hh;
+                }
                 return s * powD<D>(hh) * invEtaD - wi;
             };
+            constexpr std::bool_constant<Mo != Moments::none> withMoments{};
             const double hSearch = R / gamma; // largest h whose support the candidates cover
             const double hHi = std::min(set.hMax, hSearch);
             // hMin beyond the search radius: the bracket collapses onto hHi, which then reports
@@ -236,8 +255,13 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             bool converged = false;
             bool sawLow = false, sawHigh = false; // F < 0 / F >= 0 seen at some iterate
             double evaluatedAt = -1; // the h that s and dsdh belong to
+            // Which evaluation gets the moments: from the previous h the first Newton step lands within
+            // the tolerance for most particles (2 evaluations each in the benchmark box), so the one
+            // after a step below foldStep is the last. Where that guess fails (a particle converging at
+            // its first evaluation, one that needs more), the moments come from their own loop below.
+            bool fold = false;
             for (; it < set.maxIterations; ++it) {
-                double F = evaluate(hh, s, dsdh);
+                const double F = fold ? evaluate(hh, s, dsdh, withMoments) : evaluate(hh, s, dsdh);
                 evaluatedAt = hh;
                 if (F < 0) {
                     a = hh;
@@ -261,6 +285,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                     converged = true;
                     break;
                 }
+                fold = std::abs(next - hh) < foldStep * hh;
                 hh = next;
                 if (b - a < set.tolerance * hh) {
                     converged = true;
@@ -287,7 +312,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                 ++capped;
                 converged = true;
             }
-            if (hh != evaluatedAt) evaluate(hh, s, dsdh);
+            if (hh != evaluatedAt) evaluate(hh, s, dsdh, withMoments);
             // A capped h (hMin, hMax; hMin = hMax: one h for all) does not follow the particles,
             // so the sum has no h-dependence to correct for: ∂s/∂h counts as 0 and the grad-h
             // factor is exactly 1 (du/dt is then P/ρ² dρ/dt of the fixed-h density).
@@ -298,7 +323,11 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             sum[i] = s;
             dsumdh[i] = dsdh;
             if constexpr (Mo != Moments::none) {
-                velocityMoments<K, D, Mo == Moments::massIsWeight>(ms, rr, ww, m, 1.0 / H, i, mom);
+                if (momentsAt != hh) { // not folded into the last evaluation: the same loop once more
+                    double sAgain = 0, dAgain = 0;
+                    evaluate(hh, sAgain, dAgain, withMoments);
+                }
+                writeMoments<K, D>(sums, 1.0 / H, i, mom);
             }
             maxIt = std::max(maxIt, std::min(it + 1, set.maxIterations));
             iterations += static_cast<std::uint64_t>(std::min(it + 1, set.maxIterations));
