@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 #include <vector>
 
 namespace shizuku {
@@ -66,6 +65,39 @@ template <int D> struct MomentScratch {
 struct MomentSums {
     double divergence = 0, cx = 0, cy = 0, cz = 0;
 };
+
+// One evaluation's kernel sums over a particle's compacted candidates at 1/H = invH (fs += Σ w f(q),
+// gs += Σ w (D f(q) + q f'(q)), as the h solve's own loop forms them) together with the velocity
+// moments' sums. Out of line, so that there is one copy of this loop: the solved particle's sums
+// and moments always come from it, bit for bit the same whichever evaluation of the iteration
+// made them (a particle converged at its first evaluation, as after a restart, or at its second).
+// MassIsWeight: the terms lack m_j, which is the candidates' h weight w (else it is in the terms).
+template <class K, int D, bool MassIsWeight>
+[[gnu::noinline]] MomentSums kernelAndMomentSums(const double* __restrict r, const double* __restrict w,
+                                                 const double* __restrict t, std::size_t count, double invH,
+                                                 double& fsOut, double& gsOut) {
+    constexpr int T = MomentScratch<D>::T;
+    double fs = fsOut, gs = gsOut, sd = 0, cx = 0, cy = 0, cz = 0;
+#pragma omp simd reduction(+ : fs, gs, sd, cx, cy, cz)
+    for (std::size_t c = 0; c < count; ++c) {
+        const double q = r[c] * invH;
+        const double fq = kernels::shapeF<K, D>(q);
+        const double dfq = kernels::shapeDF<K, D>(q);
+        fs += w[c] * fq;
+        gs += w[c] * (D * fq + q * dfq);
+        const double invr = r[c] > 0 ? 1.0 / r[c] : 0.0; // r = 0 (two particles at one place): no direction
+        const double wm = (MassIsWeight ? w[c] : 1.0) * dfq * invr;
+        sd -= wm * t[T * c];
+        if constexpr (D >= 2) cz -= wm * t[T * c + 1];
+        if constexpr (D == 3) {
+            cx -= wm * t[T * c + 2];
+            cy -= wm * t[T * c + 3];
+        }
+    }
+    fsOut = fs;
+    gsOut = gs;
+    return {sd, cx, cy, cz};
+}
 
 // The moments of particle i from its sums at 1/H = invH. The kernel's gradient norm C_D / H^(D+1)
 // is formed as the kernel frame forms it (sph/PairLoop.hpp).
@@ -202,47 +234,33 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             // operations, so it has one division per evaluation (1/H, kept in invH for the
             // Newton step) and one per step.
             double invH = 0;
-            // With moments (std::true_type; only where Mo asks for them), the same evaluation also
-            // forms the velocity moments' sums at hh into `sums`, for an evaluation that is expected
-            // to be the last: they then share its loop (its f'(q), its loads of r and w) instead of
-            // a loop of their own after the solve.
+            // With the moments (only where Mo asks for them), the evaluation's loop also forms the
+            // velocity moments' sums at hh into `sums` (kernelAndMomentSums), for an evaluation that
+            // is expected to be the last: they then share its f'(q) and its loads of r and w instead
+            // of a loop of their own after the solve.
             MomentSums sums;
             double momentsAt = -1; // the h that `sums` belong to
-            auto evaluate = [&]<bool WithMoments = false>(double hh, double& s, double& dsdh,
-                                                          std::bool_constant<WithMoments> = {}) {
+            auto evaluate = [&](double hh, double& s, double& dsdh, bool withMoments = false) {
                 invH = 1.0 / (gamma * hh);
                 double fs = wi * f0, gs = wi * D * f0; // self term: q = 0
-                double sd = 0, cx = 0, cy = 0, cz = 0;
-                constexpr int T = MomentScratch<D>::T;
-                const double* t = ms.term.data();
-#pragma omp simd reduction(+ : fs, gs, sd, cx, cy, cz)
-                for (std::size_t c = 0; c < m; ++c) {
-                    const double q = rr[c] * invH;
-                    const double fq = kernels::shapeF<K, D>(q);
-                    const double dfq = kernels::shapeDF<K, D>(q);
-                    fs += ww[c] * fq;
-                    gs += ww[c] * (D * fq + q * dfq);
-                    if constexpr (WithMoments) { // r = 0 (two particles at one place): no direction
-                        const double invr = rr[c] > 0 ? 1.0 / rr[c] : 0.0;
-                        const double wm = (Mo == Moments::massIsWeight ? ww[c] : 1.0) * dfq * invr;
-                        sd -= wm * t[T * c];
-                        if constexpr (D >= 2) cz -= wm * t[T * c + 1];
-                        if constexpr (D == 3) {
-                            cx -= wm * t[T * c + 2];
-                            cy -= wm * t[T * c + 3];
-                        }
+                if (Mo != Moments::none && withMoments) {
+                    sums = kernelAndMomentSums<K, D, Mo == Moments::massIsWeight>(rr, ww, ms.term.data(), m, invH,
+                                                                                 fs, gs);
+                    momentsAt = hh;
+                } else {
+#pragma omp simd reduction(+ : fs, gs)
+                    for (std::size_t c = 0; c < m; ++c) {
+                        const double q = rr[c] * invH;
+                        const double fq = kernels::shapeF<K, D>(q);
+                        fs += ww[c] * fq;
+                        gs += ww[c] * (D * fq + q * kernels::shapeDF<K, D>(q));
                     }
                 }
                 const double normHD = kernels::norm<K, D>() * powD<D>(invH);
                 s = normHD * fs;
                 dsdh = -gamma * normHD * invH * gs; // ∂s/∂h = γ ∂s/∂H
-                if constexpr (WithMoments) {
-                    sums = {sd, cx, cy, cz};
-                    momentsAt = hh;
-                }
                 return s * powD<D>(hh) * invEtaD - wi;
             };
-            constexpr std::bool_constant<Mo != Moments::none> withMoments{};
             const double hSearch = R / gamma; // largest h whose support the candidates cover
             const double hHi = std::min(set.hMax, hSearch);
             // hMin beyond the search radius: the bracket collapses onto hHi, which then reports
@@ -258,10 +276,11 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             // Which evaluation gets the moments: from the previous h the first Newton step lands within
             // the tolerance for most particles (2 evaluations each in the benchmark box), so the one
             // after a step below foldStep is the last. Where that guess fails (a particle converging at
-            // its first evaluation, one that needs more), the moments come from their own loop below.
+            // its first evaluation, one that needs more), one more evaluation with them at the final h
+            // gives them (below).
             bool fold = false;
             for (; it < set.maxIterations; ++it) {
-                const double F = fold ? evaluate(hh, s, dsdh, withMoments) : evaluate(hh, s, dsdh);
+                const double F = evaluate(hh, s, dsdh, fold);
                 evaluatedAt = hh;
                 if (F < 0) {
                     a = hh;
@@ -312,7 +331,13 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                 ++capped;
                 converged = true;
             }
-            if (hh != evaluatedAt) evaluate(hh, s, dsdh, withMoments);
+            // The final h's sums (and moments), unless its evaluation was the last one made (and,
+            // with the moments, made with them).
+            if constexpr (Mo != Moments::none) {
+                if (hh != evaluatedAt || momentsAt != hh) evaluate(hh, s, dsdh, true);
+            } else if (hh != evaluatedAt) {
+                evaluate(hh, s, dsdh);
+            }
             // A capped h (hMin, hMax; hMin = hMax: one h for all) does not follow the particles,
             // so the sum has no h-dependence to correct for: ∂s/∂h counts as 0 and the grad-h
             // factor is exactly 1 (du/dt is then P/ρ² dρ/dt of the fixed-h density).
@@ -323,10 +348,6 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             sum[i] = s;
             dsumdh[i] = dsdh;
             if constexpr (Mo != Moments::none) {
-                if (momentsAt != hh) { // not folded into the last evaluation: the same loop once more
-                    double sAgain = 0, dAgain = 0;
-                    evaluate(hh, sAgain, dAgain, withMoments);
-                }
                 writeMoments<K, D>(sums, 1.0 / H, i, mom);
             }
             maxIt = std::max(maxIt, std::min(it + 1, set.maxIterations));
