@@ -356,6 +356,64 @@ TEST(SmoothingLength, ResolvingFromTheSolutionTakesOneOrTwoIterations) {
     }
 }
 
+// Regression: the velocity moments (and s, ds/dh) of a solved particle came from whichever
+// evaluation happened to be the last: folded into the loop of an evaluation after a small Newton
+// step, or from a loop of their own when the first evaluation converged, as when a run continues
+// from a checkpoint's h. Two copies of the loop round differently, so a restarted run was not the
+// uninterrupted one bit for bit. The same h must give the same bits by either path.
+TEST(SmoothingLength, MomentsAndSumsDoNotDependOnWhichEvaluationGaveThem) {
+    for (int dim : {1, 2, 3}) {
+        SCOPED_TRACE(std::to_string(dim) + "D");
+        Kernel kernel(KernelShape::CubicSpline);
+        Domain d = makeDomain(dim, {0, 0, 0}, {1, 1, 1}, {true, true, true});
+        std::mt19937_64 rng(5 + dim);
+        const std::size_t n = dim == 1 ? 200 : dim == 2 ? 800 : 2000;
+        Solved s;
+        s.p = makeParticles(dim, makeCloud(d, n, Cloud::Uniform, rng));
+        s.p.addScalar(field::mass);
+        s.p.addVector(field::velocity);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (std::size_t i = 0; i < n; ++i) {
+            s.p.scalar(field::mass)[i] = (1 + 0.5 * u(rng)) / n;
+            for (int k = 0; k < dim; ++k) s.p.component(field::velocity, k)[i] = u(rng);
+        }
+        SmoothingLengthSettings set;
+        s.search.prepare(s.p, d, 0.45); // copies mass and velocity into the ghosts
+        const std::size_t total = s.p.total();
+        auto solveFrom = [&](std::vector<double>& h, std::vector<double>& sum, std::vector<double>& dsdh,
+                             std::vector<double>& div, std::vector<double>& curl) {
+            sum.assign(total, 0.0);
+            dsdh.assign(total, 0.0);
+            div.assign(total, 0.0);
+            curl.assign(total, 0.0);
+            VelocityMoments m;
+            m.mass = s.p.scalar(field::mass);
+            for (int k = 0; k < dim; ++k) m.velocity[k] = s.p.component(field::velocity, k);
+            m.divergence = div.data();
+            m.curl = curl.data();
+            return solveSmoothingLength(s.p, s.search, kernel, s.p.scalar(field::mass), set, h.data(), sum.data(),
+                                        dsdh.data(), nullptr, &m);
+        };
+        std::vector<double> h1(total, 0.0), sum1, dsdh1, div1, curl1;
+        const SmoothingLengthReport first = solveFrom(h1, sum1, dsdh1, div1, curl1); // many evaluations
+        ASSERT_EQ(first.unconverged, 0u);
+        ASSERT_GE(first.iterations, 3 * n); // every particle far from its root at the start
+        std::vector<double> h2 = h1, sum2, dsdh2, div2, curl2;
+        const SmoothingLengthReport again = solveFrom(h2, sum2, dsdh2, div2, curl2); // mostly one evaluation
+        ASSERT_EQ(again.unconverged, 0u);
+        std::size_t same = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (std::memcmp(&h1[i], &h2[i], sizeof(double)) != 0) continue; // another h: other sums
+            ++same;
+            EXPECT_EQ(std::memcmp(&sum1[i], &sum2[i], sizeof(double)), 0) << i;
+            EXPECT_EQ(std::memcmp(&dsdh1[i], &dsdh2[i], sizeof(double)), 0) << i;
+            EXPECT_EQ(std::memcmp(&div1[i], &div2[i], sizeof(double)), 0) << i;
+            EXPECT_EQ(std::memcmp(&curl1[i], &curl2[i], sizeof(double)), 0) << i;
+        }
+        EXPECT_GE(same, n / 2); // kept at its h by the first evaluation: the other path
+    }
+}
+
 // The start value changes the path, not the answer.
 TEST(SmoothingLength, ResultDoesNotDependOnTheStartValue) {
     Kernel kernel(KernelShape::WendlandC2);
