@@ -239,7 +239,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             // is expected to be the last: they then share its f'(q) and its loads of r and w instead
             // of a loop of their own after the solve.
             MomentSums sums;
-            double momentsAt = -1; // the h that `sums` belong to
+            double momentsAt = -1; // the h of the last evaluation made, if it formed `sums`; else -1
             auto evaluate = [&](double hh, double& s, double& dsdh, bool withMoments = false) {
                 invH = 1.0 / (gamma * hh);
                 double fs = wi * f0, gs = wi * D * f0; // self term: q = 0
@@ -248,6 +248,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                                                                                  fs, gs);
                     momentsAt = hh;
                 } else {
+                    momentsAt = -1; // the last evaluation made had none (s and ds/dh need them too)
 #pragma omp simd reduction(+ : fs, gs)
                     for (std::size_t c = 0; c < m; ++c) {
                         const double q = rr[c] * invH;
@@ -332,7 +333,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                 converged = true;
             }
             // The final h's sums (and moments), unless its evaluation was the last one made (and,
-            // with the moments, made with them).
+            // with the moments, made with them: the cap tests' evaluations above count as made).
             if constexpr (Mo != Moments::none) {
                 if (hh != evaluatedAt || momentsAt != hh) evaluate(hh, s, dsdh, true);
             } else if (hh != evaluatedAt) {
