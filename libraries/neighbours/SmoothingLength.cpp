@@ -59,33 +59,55 @@ template <int D> struct MomentScratch {
     }
 };
 
-// The velocity moments of particle i over its compacted candidates (r and the terms of
-// MomentScratch; the pad is at r = 2R with zero terms), at 1/H = invH. The kernel's
-// gradient norm C_D / H^(D+1) is formed as the kernel frame forms it (sph/PairLoop.hpp).
-// MassIsWeight: the terms lack m_j, which is the candidates' h weight `weight` (else unused).
+// Σ_j m_j f'(q_j)/r_j (v_ij·r_ij, v_ij×r_ij) over one particle's compacted candidates (the
+// terms of MomentScratch; its pad, at r = 2R, has zero terms): the velocity moments without the
+// kernel's gradient norm.
+struct MomentSums {
+    double divergence = 0, cx = 0, cy = 0, cz = 0;
+};
+
+// One evaluation's kernel sums over a particle's compacted candidates at 1/H = invH (fs += Σ w f(q),
+// gs += Σ w (D f(q) + q f'(q)), as the h solve's own loop forms them) together with the velocity
+// moments' sums. Out of line, so that there is one copy of this loop: the solved particle's sums
+// and moments always come from it, bit for bit the same whichever evaluation of the iteration
+// made them (a particle converged at its first evaluation, as after a restart, or at its second).
+// MassIsWeight: the terms lack m_j, which is the candidates' h weight w (else it is in the terms).
 template <class K, int D, bool MassIsWeight>
-void velocityMoments(const MomentScratch<D>& ms, const double* r, const double* weight, std::size_t count,
-                     double invH, std::size_t i, const VelocityMoments* mom) {
-    double sd = 0, cx = 0, cy = 0, cz = 0;
+[[gnu::noinline]] MomentSums kernelAndMomentSums(const double* __restrict r, const double* __restrict w,
+                                                 const double* __restrict t, std::size_t count, double invH,
+                                                 double& fsOut, double& gsOut) {
     constexpr int T = MomentScratch<D>::T;
-    const double* t = ms.term.data();
-#pragma omp simd reduction(+ : sd, cx, cy, cz)
+    double fs = fsOut, gs = gsOut, sd = 0, cx = 0, cy = 0, cz = 0;
+#pragma omp simd reduction(+ : fs, gs, sd, cx, cy, cz)
     for (std::size_t c = 0; c < count; ++c) {
+        const double q = r[c] * invH;
+        const double fq = kernels::shapeF<K, D>(q);
+        const double dfq = kernels::shapeDF<K, D>(q);
+        fs += w[c] * fq;
+        gs += w[c] * (D * fq + q * dfq);
         const double invr = r[c] > 0 ? 1.0 / r[c] : 0.0; // r = 0 (two particles at one place): no direction
-        const double w = (MassIsWeight ? weight[c] : 1.0) * kernels::shapeDF<K, D>(r[c] * invH) * invr;
-        sd -= w * t[T * c];
-        if constexpr (D >= 2) cz -= w * t[T * c + 1];
+        const double wm = (MassIsWeight ? w[c] : 1.0) * dfq * invr;
+        sd -= wm * t[T * c];
+        if constexpr (D >= 2) cz -= wm * t[T * c + 1];
         if constexpr (D == 3) {
-            cx -= w * t[T * c + 2];
-            cy -= w * t[T * c + 3];
+            cx -= wm * t[T * c + 2];
+            cy -= wm * t[T * c + 3];
         }
     }
+    fsOut = fs;
+    gsOut = gs;
+    return {sd, cx, cy, cz};
+}
+
+// The moments of particle i from its sums at 1/H = invH. The kernel's gradient norm C_D / H^(D+1)
+// is formed as the kernel frame forms it (sph/PairLoop.hpp).
+template <class K, int D> void writeMoments(const MomentSums& s, double invH, std::size_t i, const VelocityMoments* mom) {
     double invHD1 = invH * invH;
     if constexpr (D >= 2) invHD1 *= invH;
     if constexpr (D == 3) invHD1 *= invH;
     const double gn = kernels::norm<K, D>() * invHD1;
-    mom->divergence[i] = sd * gn;
-    mom->curl[i] = std::sqrt(cx * cx + cy * cy + cz * cz) * gn;
+    mom->divergence[i] = s.divergence * gn;
+    mom->curl[i] = std::sqrt(s.cx * s.cx + s.cy * s.cy + s.cz * s.cz) * gn;
 }
 
 // Moments: none, or with the mass read from the h weight (standard SPH: w = m, already stored per
@@ -119,6 +141,9 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
     bool needLarger = false;
     const double invEtaD = 1.0 / powD<D>(set.eta);
     const double f0 = kernels::shapeF<K, D>(0.0);
+    // A Newton step of relative size δ leaves an error of order δ², so the evaluation after a step
+    // below sqrt(tolerance) is the last one (its own step is then below the tolerance).
+    const double foldStep = std::sqrt(set.tolerance);
 
     // worst: the lowest unconverged index, the same particle for any thread count.
     std::size_t worst = std::numeric_limits<std::size_t>::max();
@@ -209,15 +234,28 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             // operations, so it has one division per evaluation (1/H, kept in invH for the
             // Newton step) and one per step.
             double invH = 0;
-            auto evaluate = [&](double hh, double& s, double& dsdh) {
+            // With the moments (only where Mo asks for them), the evaluation's loop also forms the
+            // velocity moments' sums at hh into `sums` (kernelAndMomentSums), for an evaluation that
+            // is expected to be the last: they then share its f'(q) and its loads of r and w instead
+            // of a loop of their own after the solve.
+            MomentSums sums;
+            double momentsAt = -1; // the h of the last evaluation made, if it formed `sums`; else -1
+            auto evaluate = [&](double hh, double& s, double& dsdh, bool withMoments = false) {
                 invH = 1.0 / (gamma * hh);
                 double fs = wi * f0, gs = wi * D * f0; // self term: q = 0
+                if (Mo != Moments::none && withMoments) {
+                    sums = kernelAndMomentSums<K, D, Mo == Moments::massIsWeight>(rr, ww, ms.term.data(), m, invH,
+                                                                                 fs, gs);
+                    momentsAt = hh;
+                } else {
+                    momentsAt = -1; // the last evaluation made had none (s and ds/dh need them too)
 #pragma omp simd reduction(+ : fs, gs)
-                for (std::size_t c = 0; c < m; ++c) {
-                    const double q = rr[c] * invH;
-                    const double fq = kernels::shapeF<K, D>(q);
-                    fs += ww[c] * fq;
-                    gs += ww[c] * (D * fq + q * kernels::shapeDF<K, D>(q));
+                    for (std::size_t c = 0; c < m; ++c) {
+                        const double q = rr[c] * invH;
+                        const double fq = kernels::shapeF<K, D>(q);
+                        fs += ww[c] * fq;
+                        gs += ww[c] * (D * fq + q * kernels::shapeDF<K, D>(q));
+                    }
                 }
                 const double normHD = kernels::norm<K, D>() * powD<D>(invH);
                 s = normHD * fs;
@@ -236,8 +274,14 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             bool converged = false;
             bool sawLow = false, sawHigh = false; // F < 0 / F >= 0 seen at some iterate
             double evaluatedAt = -1; // the h that s and dsdh belong to
+            // Which evaluation gets the moments: from the previous h the first Newton step lands within
+            // the tolerance for most particles (2 evaluations each in the benchmark box), so the one
+            // after a step below foldStep is the last. Where that guess fails (a particle converging at
+            // its first evaluation, one that needs more), one more evaluation with them at the final h
+            // gives them (below).
+            bool fold = false;
             for (; it < set.maxIterations; ++it) {
-                double F = evaluate(hh, s, dsdh);
+                const double F = evaluate(hh, s, dsdh, fold);
                 evaluatedAt = hh;
                 if (F < 0) {
                     a = hh;
@@ -261,6 +305,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                     converged = true;
                     break;
                 }
+                fold = std::abs(next - hh) < foldStep * hh;
                 hh = next;
                 if (b - a < set.tolerance * hh) {
                     converged = true;
@@ -287,7 +332,13 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
                 ++capped;
                 converged = true;
             }
-            if (hh != evaluatedAt) evaluate(hh, s, dsdh);
+            // The final h's sums (and moments), unless its evaluation was the last one made (and,
+            // with the moments, made with them: the cap tests' evaluations above count as made).
+            if constexpr (Mo != Moments::none) {
+                if (hh != evaluatedAt || momentsAt != hh) evaluate(hh, s, dsdh, true);
+            } else if (hh != evaluatedAt) {
+                evaluate(hh, s, dsdh);
+            }
             // A capped h (hMin, hMax; hMin = hMax: one h for all) does not follow the particles,
             // so the sum has no h-dependence to correct for: ∂s/∂h counts as 0 and the grad-h
             // factor is exactly 1 (du/dt is then P/ρ² dρ/dt of the fixed-h density).
@@ -298,7 +349,7 @@ SmoothingLengthReport solve(const Particles& p, const NeighbourSearch& search, d
             sum[i] = s;
             dsumdh[i] = dsdh;
             if constexpr (Mo != Moments::none) {
-                velocityMoments<K, D, Mo == Moments::massIsWeight>(ms, rr, ww, m, 1.0 / H, i, mom);
+                writeMoments<K, D>(sums, 1.0 / H, i, mom);
             }
             maxIt = std::max(maxIt, std::min(it + 1, set.maxIterations));
             iterations += static_cast<std::uint64_t>(std::min(it + 1, set.maxIterations));
