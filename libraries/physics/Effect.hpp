@@ -23,6 +23,12 @@ public:
     // before declareFields(): an effect that depends on the formulation keeps what it needs here
     // (and refuses, in declareFields(), a formulation whose contract it cannot work with).
     virtual void bind(const StateContract& formulation) {}
+    // The case's effects (this one among them), given once before declareFields(): for an effect
+    // whose model depends on another's (the Cullen & Dehnen switch on self-gravity's G).
+    virtual void bindEffects(const std::vector<const Effect*>& effects) {}
+    // Where this effect is Newtonian self-gravity, its G: its acceleration then has the
+    // divergence -4πGρ (Poisson's equation). 0 for every other effect.
+    virtual double selfGravityConstant() const { return 0; }
     virtual void declareFields(Particles& p) const {}
     // Fields this effect computes per particle before addRates() that ghosts must carry.
     virtual std::vector<std::string> ghostFields() const { return {}; }

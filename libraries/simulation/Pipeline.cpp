@@ -180,7 +180,10 @@ void Pipeline::declareFields(Particles& p) {
     formulation_->declareFields(p);
     // Effects learn what the formulation promises about its state before they declare theirs.
     const StateContract contract = formulation_->stateContract();
+    std::vector<const Effect*> all;
+    for (const auto& e : effects_) all.push_back(e.get());
     for (const auto& e : effects_) {
+        e->bindEffects(all);
         e->bind(contract);
         e->declareFields(p);
     }

@@ -2,7 +2,8 @@
 // `switch: cullenDehnen`): its update against the formulas, in the flows that tell it from the
 // Morris & Monaghan switch (a growing convergence raises α at once; a steady convergence, a
 // rotation and a shock-free homologous collapse let it decay), and the Kelvin-Helmholtz shear
-// layers (α stays low). Sod with it (the shock, conservation, a bit-for-bit restart) is in
+// layers (α stays low); with self-gravity, gravity's own -4πGρ is not a source (a cold sphere's
+// smooth infall keeps α at α_min, its bounce's shock raises it). Sod with it (the shock, conservation, a bit-for-bit restart) is in
 // ViscositySwitchTest.cpp, beside the Morris & Monaghan switch's.
 #include "CaseFixture.hpp"
 
@@ -11,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <utility>
 
 namespace shizuku::testing {
 namespace {
@@ -101,6 +104,30 @@ TEST(CullenDehnenSwitch, AShockFreeHomologousCollapseKeepsAlphaSmall) {
     EXPECT_GT(alphaAfter(ViscositySwitch(0.0, 1.0, 0.1, mm), t, div, none), 0.6);
 }
 
+TEST(CullenDehnenSwitch, SelfGravitysDivergenceIsRemovedFromTheSourceAndAShockStillRaisesAlpha) {
+    // A uniform sphere released from rest: ∇·g = -4πGρ makes ∇·v = -4πGρ t, the growth of a
+    // smooth free fall. With 4πGρ = 200, h = 0.1, c = 2: h² A = 2 against c² = 4, α_loc = 1/3
+    // when gravity's part is kept; removed, there is no source and α stays at α_min.
+    const double G = 1, rho = 200 / (4 * std::numbers::pi);
+    auto fall = [](double t) { return -200.0 * t; };
+    auto withGravity = [&](bool removed, auto div) {
+        ViscositySwitch sw(0.05, 1.0, 0.1, cd);
+        if (removed) sw.removeSelfGravity(G);
+        Particles p = quiet(1, sw);
+        for (double t : steps(0.001, 20)) {
+            const double d = div(t), w = 0;
+            sw.advance(p, field::viscosityAlpha, &d, t, &w, &rho);
+        }
+        return p.scalar(field::viscosityAlpha)[0];
+    };
+    EXPECT_EQ(withGravity(true, fall), 0.05);
+    EXPECT_NEAR(withGravity(false, fall), 2.0 / 6.0, 1e-9);
+    // A shock arriving in the last step (∇·v falls by 100 more within 0.001): A = 1e5 once
+    // gravity's part is removed, h² A = 1000 against c² = 4.
+    auto shock = [&](double t) { return fall(t) - (t > 0.0195 ? 100.0 : 0.0); };
+    EXPECT_NEAR(withGravity(true, shock), 1000.0 / 1004.0, 1e-9);
+}
+
 TEST(CullenDehnenSwitch, ARepeatedEvaluationChangesNothingAndTheFirstOneHasNoDerivative) {
     ViscositySwitch sw(0.1, 1.0, 0.1, cd);
     Particles p = quiet(1, sw);
@@ -141,6 +168,69 @@ TEST(CullenDehnenSwitch, KelvinHelmholtzShearLayersKeepAlphaLow) {
     EXPECT_LT(mean, 0.02);
 }
 
+// A uniform cold sphere (G = M = R = 1, 4πGρ = 3, u = 0.1: c² = 0.11) of about 500 particles
+// (h ≈ 0.25) with self-gravity: it falls in homologously, the interior's pressure gradient zero,
+// so the only sources of the switch are gravity's ∇·g = -4πGρ and the convergence's own
+// tr((∇v)²) = 3 H² (H = ṙ/r ≈ -t early on); at the centre it bounces about t_ff = 1.11 with a
+// shock. `removeGravity` is the viscosity entry's (empty: the default, true).
+struct ColdSphere {
+    CaseCopy c{tutorial("planets/evrard"), "coldSphere"};
+    explicit ColdSphere(const std::string& removeGravity = "") {
+        c.replace("system/initDict", "exponent: 1", "exponent: 0");
+        c.replace("system/initDict", "particles: 4000", "particles: 500");
+        c.replace("system/initDict", "InternalEnergy: 0.05", "InternalEnergy: 0.1");
+        c.write("system/controlDict", "endTime: 1.3\nwriteControl: none\nprogressInterval: 1000\nthreads: 1\n");
+        c.write("constant/physics", "viscosity: {type: artificialViscosity, alpha: 1.0, beta: 2.0, alphaMin: 0.05, "
+                                    "switch: cullenDehnen" + removeGravity + "}\n"
+                                    "gravity: {type: selfGravity, G: 1, theta: 0.5}\n");
+        c.initialise();
+    }
+};
+
+// The mean α of the particles within `radius` of the centre, and the largest α anywhere.
+std::pair<double, double> alphaInside(const Particles& p, double radius) {
+    const double* a = p.scalar(field::viscosityAlpha);
+    double sum = 0, largest = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        double r2 = 0;
+        for (int k = 0; k < 3; ++k) r2 += p.component(field::position, k)[i] * p.component(field::position, k)[i];
+        if (r2 < radius * radius) sum += a[i], ++n;
+        largest = std::max(largest, a[i]);
+    }
+    return {n ? sum / static_cast<double>(n) : 0.0, largest};
+}
+
+TEST(CullenDehnenSwitch, WithSelfGravityASmoothCollapseKeepsAlphaMinAndItsBounceRaisesAlpha) {
+    // At t = 0.3 the interior has fallen to 0.95 R; gravity's part alone would give α_loc =
+    // h² 4πGρ / (h² 4πGρ + c²) ≈ 0.6, the convergence's 3 H² ≈ 0.27 gives h² 3H² / c² ≈ 0.15,
+    // α_loc ≈ 0.13 at t = 0.3 (0.06 at t = 0.2). Measured: mean α within 0.6 R 0.063 with
+    // gravity's part removed, 0.61 kept (the switch as Cullen & Dehnen write it).
+    ColdSphere removed;
+    Case cs(removed.c.dir());
+    Simulation sim(cs);
+    while (sim.time() < 0.3 - 1e-12) sim.step(0.3);
+    const auto [infall, largestInfall] = alphaInside(sim.particles(), 0.6);
+    RecordProperty("MeanAlphaInfall", std::to_string(infall));
+    EXPECT_LT(infall, 0.12) << "self-gravity taken for a shock";
+    // The bounce: the centre's shock raises α towards α_max (measured: largest α 0.91 by t = 1.2).
+    double largest = 0;
+    while (sim.time() < 1.2 - 1e-12) {
+        sim.step(1.2);
+        largest = std::max(largest, alphaInside(sim.particles(), 10).second);
+    }
+    RecordProperty("LargestAlphaAtTheBounce", std::to_string(largest));
+    EXPECT_GT(largest, 0.7) << "the bounce's shock did not raise alpha";
+
+    ColdSphere kept(", removeGravity: false");
+    Case ck(kept.c.dir());
+    Simulation withGravity(ck);
+    while (withGravity.time() < 0.3 - 1e-12) withGravity.step(0.3);
+    const double keptInfall = alphaInside(withGravity.particles(), 0.6).first;
+    RecordProperty("MeanAlphaInfallGravityKept", std::to_string(keptInfall));
+    EXPECT_GT(keptInfall, 0.3) << "the case does not tell the two apart";
+}
+
 // What building the Sod case with `physics` as constant/physics throws, "" if nothing.
 std::string refusal(const std::string& physics, const std::string& integrator = "") {
     CaseCopy c(tutorial("shockTube/sod"), "sod");
@@ -157,6 +247,9 @@ TEST(CullenDehnenSwitch, AnUnknownSwitchAndIndividualTimeStepsAreRefused) {
                 "type: leapfrog, individualTimeSteps: {maxLevels: 4}");
     EXPECT_NE(e.find("successive evaluations"), std::string::npos) << e;
     EXPECT_EQ(refusal("viscosity: {type: artificialViscosity, switch: cullenDehnen}\n"), "");
+    e = refusal("viscosity: {type: artificialViscosity, alphaMin: 0.1, removeGravity: false}\n");
+    EXPECT_NE(e.find("removeGravity"), std::string::npos) << e;
+    EXPECT_NE(e.find("switch: cullenDehnen"), std::string::npos) << e;
     EXPECT_EQ(refusal("viscosity: {type: artificialViscosity, switch: morrisMonaghan}\n",
                       "type: leapfrog, individualTimeSteps: {maxLevels: 4}"),
               "");

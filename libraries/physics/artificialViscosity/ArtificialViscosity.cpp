@@ -10,12 +10,26 @@
 namespace shizuku {
 
 ArtificialViscosity::ArtificialViscosity(double alpha, double beta, bool balsara,
-                                         std::optional<ViscositySwitch> alphaSwitch, bool forceLoop)
-    : alpha_(alpha), beta_(beta), balsara_(balsara), switch_(alphaSwitch), forceLoop_(forceLoop) {}
+                                         std::optional<ViscositySwitch> alphaSwitch, bool forceLoop,
+                                         bool removeGravity)
+    : alpha_(alpha), beta_(beta), balsara_(balsara), switch_(alphaSwitch), forceLoop_(forceLoop),
+      removeGravity_(removeGravity) {}
+
+// Automatic: a Cullen & Dehnen switch in a case with self-gravity removes gravity's ∇·g = -4πGρ
+// from its shock indicator (ViscositySwitch.hpp says why), with that effect's own G, so that the
+// two cannot disagree; removeGravity: false keeps it.
+void ArtificialViscosity::bindEffects(const std::vector<const Effect*>& effects) {
+    if (!switch_ || switch_->kind() != ViscositySwitch::Kind::cullenDehnen || !removeGravity_) return;
+    double G = 0;
+    for (const Effect* e : effects) G += e->selfGravityConstant();
+    switch_->removeSelfGravity(G);
+}
 
 std::string ArtificialViscosity::describe() const {
-    std::string a = switch_ ? fmt::format("alpha = {:g}..{:g} ({} switch, decay {:g})", switch_->alphaMin(),
-                                          switch_->alphaMax(), switch_->name(), switch_->decay())
+    std::string a = switch_ ? fmt::format("alpha = {:g}..{:g} ({} switch, decay {:g}{})", switch_->alphaMin(),
+                                          switch_->alphaMax(), switch_->name(), switch_->decay(),
+                                          switch_->removedGravityG() > 0 ? ", self-gravity's -4 pi G rho removed"
+                                                                         : "")
                             : fmt::format("alpha = {:g}", alpha_);
     return fmt::format("artificialViscosity (Monaghan 1997 signal velocity, {}, beta = {:g}, Balsara {}{})", a, beta_,
                        balsara_ ? "on" : "off", fused_ ? ", in the formulation's force loop" : "");
@@ -119,7 +133,7 @@ void ArtificialViscosity::computeSwitches(StepContext& ctx) {
             });
         });
     }
-    if (switch_) switch_->advance(p, field::viscosityAlpha, div, ctx.time, curl);
+    if (switch_) switch_->advance(p, field::viscosityAlpha, div, ctx.time, curl, rho);
 }
 
 void ArtificialViscosity::restored(const StepContext& ctx) {
@@ -182,6 +196,9 @@ SHIZUKU_REGISTER(effectRegistry(),
                       "given (or alphaMin given): the time-dependent alpha's source, the convergence -div v "
                       "(morrisMonaghan) or its growth -d(div v)/dt (cullenDehnen, Cullen & Dehnen 2010)",
                       {"morrisMonaghan", "cullenDehnen"}),
+      ParamSpec::flag("removeGravity", true,
+                      "switch cullenDehnen with selfGravity listed: take self-gravity's div g = -4 pi G rho out of "
+                      "d(div v)/dt, so that a smooth collapse is not taken for a shock; false: keep it"),
       ParamSpec::flag("forceLoop", true,
                       "evaluate the pair term inside the formulation's force loop where it can, and the switches' sums "
                       "(div v, curl v) in the smoothing-length solve; false: a pass of its own for each (the same "
@@ -205,8 +222,12 @@ SHIZUKU_REGISTER(effectRegistry(),
          } else if (p.given("decay")) {
              throw p.error("decay", "decay applies to the time-dependent alpha only: give alphaMin as well (or a switch)");
          }
+         if (p.given("removeGravity") && p.word("switch") != "cullenDehnen") {
+             throw p.error("removeGravity", "removeGravity applies to the Cullen & Dehnen switch only: give "
+                                            "switch: cullenDehnen as well");
+         }
          return std::make_unique<ArtificialViscosity>(p.real("alpha"), p.real("beta"), p.flag("balsara"), sw,
-                                                      p.flag("forceLoop"));
+                                                      p.flag("forceLoop"), p.flag("removeGravity"));
      }});
 } // namespace
 

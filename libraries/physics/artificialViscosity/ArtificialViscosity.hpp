@@ -16,11 +16,14 @@ public:
     // forceLoop: hand the pair term to the formulation's force loop where it evaluates one
     // (sph/PairTerms.hpp) and take the switches' sums from the h solve; false: a pass of its own
     // for each (the same terms, summed in another order).
+    // removeGravity: a cullenDehnen switch takes self-gravity's part out of its source where the
+    // case lists selfGravity (ViscositySwitch.hpp; its G comes from that effect, bindEffects).
     ArtificialViscosity(double alpha, double beta, bool balsara, std::optional<ViscositySwitch> alphaSwitch = {},
-                        bool forceLoop = true);
+                        bool forceLoop = true, bool removeGravity = true);
     std::string type() const override { return "artificialViscosity"; }
     std::string describe() const override;
     void bind(const StateContract& formulation) override { density_ = formulation.viscosityDensity; }
+    void bindEffects(const std::vector<const Effect*>& effects) override;
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override;
     void prepare(StepContext& ctx) override;
@@ -42,6 +45,7 @@ private:
     bool balsara_;
     std::optional<ViscositySwitch> switch_;
     bool forceLoop_ = true; // asked for
+    bool removeGravity_ = true;
     bool fused_ = false;    // granted: the formulation's force loop evaluates the pair term
     // The density of the pair terms (the formulation's contract): a mass sum Σ m W.
     std::string density_ = field::density;

@@ -31,6 +31,17 @@
 // particle in the checkpointed field PreviousVelocityDivergence; the first evaluation of a fresh
 // run has no previous value and takes the derivative as 0.
 //
+// Self-gravity (removeGravity, cullenDehnen only): in a gravitational collapse the acceleration
+// has the divergence ∇·g = -4πGρ (Poisson's equation for the resolved, kernel-softened field), so
+// d(∇·v)/dt = ∇·a_hydro + ∇·g - tr((∇v)²) is negative wherever there is mass, however smooth the
+// flow, and α_loc ≈ h² 4πGρ / (h² 4πGρ + c²), the kernel's size against the Jeans length squared.
+// Cullen & Dehnen's indicator is meant for compression that steepens into a shock: the pressure
+// (and viscous) part of ∇·a and the kinematic -tr((∇v)²), which is what makes converging
+// characteristics cross. Gravity is a body force smooth on the scale of the mass distribution,
+// not of h; it cannot steepen a flow by itself other than through that kinematic term. So with
+// G > 0 the switch takes its source from d(∇·v)/dt - ∇·g = d(∇·v)/dt + 4πGρ_i: the rate of
+// ∇·v that the hydrodynamics and the flow's own convergence make, without gravity's kick.
+//
 // Both advance from the time of the previous rate evaluation to the present one, and not at all
 // when the time has not moved (a repeated evaluation). A restarted run starts from the
 // checkpoint's α (and, for cullenDehnen, ∇·v) and time (restoredAt), so it equals an
@@ -51,12 +62,18 @@ public:
     ViscositySwitch(double alphaMin, double alphaMax, double decay, Kind kind = Kind::morrisMonaghan)
         : alphaMin_(alphaMin), alphaMax_(alphaMax), decay_(decay), kind_(kind) {}
 
+    // cullenDehnen: remove self-gravity's ∇·g = -4πGρ from the source (G = 0: keep it, the
+    // switch as Cullen & Dehnen write it); advance() then needs the density.
+    void removeSelfGravity(double G) { gravityG_ = G; }
+    double removedGravityG() const { return gravityG_; }
+
     // The fields the switch keeps besides α (declared by the effect that owns it).
     void declareFields(Particles& p) const;
     // Advances the field `alpha` of the real particles to `time`; `divergence` is ∇·v_i, `curl`
-    // |∇×v_i| (cullenDehnen needs it).
+    // |∇×v_i| (cullenDehnen needs it), `density` the mass density ρ_i (cullenDehnen with
+    // removeSelfGravity needs it).
     void advance(Particles& p, const char* alpha, const double* divergence, double time,
-                 const double* curl = nullptr);
+                 const double* curl = nullptr, const double* density = nullptr);
     // After a restart: α was last advanced to `time` (the checkpoint's).
     void restoredAt(double time) { lastTime_ = time; }
 
@@ -68,9 +85,11 @@ public:
 
 private:
     void advanceMorrisMonaghan(Particles& p, double* alpha, const double* div, double dt) const;
-    void advanceCullenDehnen(Particles& p, double* alpha, const double* div, const double* curl, double dt) const;
+    void advanceCullenDehnen(Particles& p, double* alpha, const double* div, const double* curl, const double* rho,
+                             double dt) const;
     double alphaMin_, alphaMax_, decay_;
     Kind kind_;
+    double gravityG_ = 0; // > 0: self-gravity's ∇·g = -4πGρ is removed from the source
     double lastTime_ = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -42,6 +42,7 @@ public:
     // the active ones only.
     std::string individualTimeStepsLimitation() const override { return ""; }
 
+    double selfGravityConstant() const override { return settings_.G; }
     const SelfGravitySettings& settings() const { return settings_; }
 
 private:
