@@ -247,12 +247,19 @@ TEST(CullenDehnenSwitch, AnUnknownSwitchAndIndividualTimeStepsAreRefused) {
                 "type: leapfrog, individualTimeSteps: {maxLevels: 4}");
     EXPECT_NE(e.find("successive evaluations"), std::string::npos) << e;
     EXPECT_EQ(refusal("viscosity: {type: artificialViscosity, switch: cullenDehnen}\n"), "");
-    e = refusal("viscosity: {type: artificialViscosity, alphaMin: 0.1, removeGravity: false}\n");
-    EXPECT_NE(e.find("removeGravity"), std::string::npos) << e;
-    EXPECT_NE(e.find("switch: cullenDehnen"), std::string::npos) << e;
     EXPECT_EQ(refusal("viscosity: {type: artificialViscosity, switch: morrisMonaghan}\n",
                       "type: leapfrog, individualTimeSteps: {maxLevels: 4}"),
               "");
+}
+
+TEST(CullenDehnenSwitch, RemoveGravityIsRefusedWithoutCullenDehnenOrWithoutSelfGravity) {
+    std::string e = refusal("viscosity: {type: artificialViscosity, alphaMin: 0.1, removeGravity: false}\n");
+    EXPECT_NE(e.find("removeGravity"), std::string::npos) << e;
+    EXPECT_NE(e.find("switch: cullenDehnen"), std::string::npos) << e;
+    // Sod has no selfGravity: removeGravity would do nothing there.
+    e = refusal("viscosity: {type: artificialViscosity, switch: cullenDehnen, removeGravity: true}\n");
+    EXPECT_NE(e.find("physics:1"), std::string::npos) << e;
+    EXPECT_NE(e.find("lists selfGravity"), std::string::npos) << e;
 }
 
 } // namespace

@@ -19,10 +19,14 @@ ArtificialViscosity::ArtificialViscosity(double alpha, double beta, bool balsara
 // from its shock indicator (ViscositySwitch.hpp says why), with that effect's own G, so that the
 // two cannot disagree; removeGravity: false keeps it.
 void ArtificialViscosity::bindEffects(const std::vector<const Effect*>& effects) {
-    if (!switch_ || switch_->kind() != ViscositySwitch::Kind::cullenDehnen || !removeGravity_) return;
+    if (!switch_ || switch_->kind() != ViscositySwitch::Kind::cullenDehnen) return;
     double G = 0;
     for (const Effect* e : effects) G += e->selfGravityConstant();
-    switch_->removeSelfGravity(G);
+    if (removeGravityEntry_ && G == 0) {
+        throw removeGravityEntry_->error("removeGravity", "removeGravity applies where constant/physics lists "
+                                                          "selfGravity, and this case has none: remove the key");
+    }
+    if (removeGravity_) switch_->removeSelfGravity(G);
 }
 
 std::string ArtificialViscosity::describe() const {
@@ -226,8 +230,10 @@ SHIZUKU_REGISTER(effectRegistry(),
              throw p.error("removeGravity", "removeGravity applies to the Cullen & Dehnen switch only: give "
                                             "switch: cullenDehnen as well");
          }
-         return std::make_unique<ArtificialViscosity>(p.real("alpha"), p.real("beta"), p.flag("balsara"), sw,
-                                                      p.flag("forceLoop"), p.flag("removeGravity"));
+         auto effect = std::make_unique<ArtificialViscosity>(p.real("alpha"), p.real("beta"), p.flag("balsara"), sw,
+                                                             p.flag("forceLoop"), p.flag("removeGravity"));
+         if (p.given("removeGravity")) effect->removeGravityGivenAt(p.dict());
+         return effect;
      }});
 } // namespace
 

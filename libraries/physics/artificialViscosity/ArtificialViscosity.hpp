@@ -3,6 +3,7 @@
 // flows by the Balsara (1995) switch. Symmetric in i and j, so it conserves momentum and, with its
 // heating term, total energy pair by pair. With `alphaMin` the coefficient is per particle and
 // time-dependent (ViscositySwitch.hpp); `alpha` is then its maximum.
+#include "core/Dictionary.hpp"
 #include "core/FieldNames.hpp"
 #include "physics/Effect.hpp"
 #include "physics/artificialViscosity/ViscositySwitch.hpp"
@@ -24,6 +25,9 @@ public:
     std::string describe() const override;
     void bind(const StateContract& formulation) override { density_ = formulation.viscosityDensity; }
     void bindEffects(const std::vector<const Effect*>& effects) override;
+    // `removeGravity` was written at this entry: bindEffects refuses it where the case has no
+    // selfGravity (it would do nothing).
+    void removeGravityGivenAt(Dictionary entry) { removeGravityEntry_ = std::move(entry); }
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override;
     void prepare(StepContext& ctx) override;
@@ -46,6 +50,7 @@ private:
     std::optional<ViscositySwitch> switch_;
     bool forceLoop_ = true; // asked for
     bool removeGravity_ = true;
+    std::optional<Dictionary> removeGravityEntry_;
     bool fused_ = false;    // granted: the formulation's force loop evaluates the pair term
     // The density of the pair terms (the formulation's contract): a mass sum Σ m W.
     std::string density_ = field::density;
