@@ -3,6 +3,7 @@
 // flows by the Balsara (1995) switch. Symmetric in i and j, so it conserves momentum and, with its
 // heating term, total energy pair by pair. With `alphaMin` the coefficient is per particle and
 // time-dependent (ViscositySwitch.hpp); `alpha` is then its maximum.
+#include "core/Dictionary.hpp"
 #include "core/FieldNames.hpp"
 #include "physics/Effect.hpp"
 #include "physics/artificialViscosity/ViscositySwitch.hpp"
@@ -16,11 +17,17 @@ public:
     // forceLoop: hand the pair term to the formulation's force loop where it evaluates one
     // (sph/PairTerms.hpp) and take the switches' sums from the h solve; false: a pass of its own
     // for each (the same terms, summed in another order).
+    // removeGravity: a cullenDehnen switch takes self-gravity's part out of its source where the
+    // case lists selfGravity (ViscositySwitch.hpp; its G comes from that effect, bindEffects).
     ArtificialViscosity(double alpha, double beta, bool balsara, std::optional<ViscositySwitch> alphaSwitch = {},
-                        bool forceLoop = true);
+                        bool forceLoop = true, bool removeGravity = true);
     std::string type() const override { return "artificialViscosity"; }
     std::string describe() const override;
     void bind(const StateContract& formulation) override { density_ = formulation.viscosityDensity; }
+    void bindEffects(const std::vector<const Effect*>& effects) override;
+    // `removeGravity` was written at this entry: bindEffects refuses it where the case has no
+    // selfGravity (it would do nothing).
+    void removeGravityGivenAt(Dictionary entry) { removeGravityEntry_ = std::move(entry); }
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override;
     void prepare(StepContext& ctx) override;
@@ -42,6 +49,8 @@ private:
     bool balsara_;
     std::optional<ViscositySwitch> switch_;
     bool forceLoop_ = true; // asked for
+    bool removeGravity_ = true;
+    std::optional<Dictionary> removeGravityEntry_;
     bool fused_ = false;    // granted: the formulation's force loop evaluates the pair term
     // The density of the pair terms (the formulation's contract): a mass sum Σ m W.
     std::string density_ = field::density;
