@@ -43,11 +43,13 @@ TEST(HaloChanges, SendsExactlyTheValuesWhoseBitsChangedAndTheReceiverEndsEqual) 
     copyInto(sender, sendTo[1], receiver); // what a halo build leaves
     HaloChanges sent;
     sent.reset(sender, sendTo);
-    const std::size_t masks = 4; // a, v.x, v.y, v.z: one byte of bits for 4 slots each
+    // The message: one bit per slot sent (4 slots: one byte), then for each changed slot one byte
+    // of bits over its 4 components (a, v.x, v.y, v.z) and the changed values.
+    const std::size_t slotBits = 1, componentBits = 1;
 
     std::vector<char> message;
     sent.encode(sender, names, 1, sendTo[1], message);
-    EXPECT_EQ(message.size(), masks) << "nothing changed: only the masks";
+    EXPECT_EQ(message.size(), slotBits) << "nothing changed: only the slots' bits";
 
     sender.scalar("a")[3] = -7.25;      // slot 3 is the receiver's 1
     sender.component("v", 1)[7] = 0.5;  // the receiver's 3
@@ -55,7 +57,7 @@ TEST(HaloChanges, SendsExactlyTheValuesWhoseBitsChangedAndTheReceiverEndsEqual) 
     sender.scalar("a")[9] = 99;         // not sent to this receiver at all
     message.clear();
     sent.encode(sender, names, 1, sendTo[1], message);
-    EXPECT_EQ(message.size(), masks + 2 * sizeof(double));
+    EXPECT_EQ(message.size(), slotBits + 2 * (componentBits + sizeof(double)));
     HaloChanges::decode(receiver, names, 0, sendTo[1].size(), message);
     for (std::size_t k = 0; k < sendTo[1].size(); ++k) {
         EXPECT_TRUE(sameBits(receiver.scalar("a")[k], sender.scalar("a")[sendTo[1][k]])) << k;
@@ -67,7 +69,7 @@ TEST(HaloChanges, SendsExactlyTheValuesWhoseBitsChangedAndTheReceiverEndsEqual) 
         sender.scalar("a")[1] = zero;
         message.clear();
         sent.encode(sender, names, 1, sendTo[1], message);
-        EXPECT_EQ(message.size(), masks + sizeof(double)) << zero;
+        EXPECT_EQ(message.size(), slotBits + componentBits + sizeof(double)) << zero;
         HaloChanges::decode(receiver, names, 0, sendTo[1].size(), message);
     }
     EXPECT_TRUE(std::signbit(receiver.scalar("a")[0]));
@@ -77,7 +79,7 @@ TEST(HaloChanges, SendsExactlyTheValuesWhoseBitsChangedAndTheReceiverEndsEqual) 
     sent.remember(sender, {"v"}, sendTo);
     message.clear();
     sent.encode(sender, names, 1, sendTo[1], message);
-    EXPECT_EQ(message.size(), masks);
+    EXPECT_EQ(message.size(), slotBits);
 }
 
 } // namespace
