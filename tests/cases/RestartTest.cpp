@@ -150,7 +150,10 @@ TEST(Restart, SodContinuesBitForBitAndTheSeriesDropsTheOutputOfAKilledLeg) {
     const long N = 100;
     CaseCopy whole(tutorial("shockTube/sod"), "sod");
     sod(whole);
-    whole.write("system/controlDict", control(2 * N, false));
+    // The uninterrupted run checkpoints at step N too, so that it rebuilds its neighbour list
+    // there as the continued run does (see ShearLayer2DContinuesBitForBit): the rows' skin
+    // candidates add exact zeros, but where they sit decides which vector lane sums each pair.
+    whole.write("system/controlDict", control(2 * N, false, fmt::format("checkpointEverySteps: {}\n", N)));
     whole.initialise();
     CaseRun a = runCase(whole.dir());
     ASSERT_EQ(a.sim->steps(), static_cast<std::uint64_t>(2 * N));

@@ -76,7 +76,12 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, double* dive
     const double beta = Visc ? av->beta : 0.0;
     const std::size_t nActive = ctx.activeCount(); // all real particles, or the active ones
     // Candidates beyond both supports add exact zeros (f'(q >= 1) = 0); only the signal velocity
-    // needs the mask. Scalar accumulators so that the inner loop vectorises.
+    // needs the mask. Scalar accumulators so that the inner loop vectorises. simdlen(8): eight
+    // candidates per vector iteration, built from scalar loads; without it GCC takes 16 at a time
+    // with AVX-512 gathers, which are slower here (tests/benchmarks/README.md, "The box with the
+    // artificial viscosity"). Rows are padded to 8, so every candidate sits in lane s mod 8 and
+    // the sums' order depends only on the row, not on addresses; a row with other skin
+    // candidates (a list built at another step) sums in another order, to round-off.
 #pragma omp parallel
     {
         RowReader rows(ctx.pairs);
@@ -101,7 +106,7 @@ void pressurePass(const StepContext& ctx, const PressureWeights& w, double* dive
             const double xPiI = xI * piI;
             double ax = 0, ay = 0, az = 0, S = 0, vs = 0;
             double dU = 0; // the viscosity's heating, times 2 m_i
-#pragma omp simd reduction(+ : ax, ay, az, S, dU) reduction(max : vs)
+#pragma omp simd simdlen(8) reduction(+ : ax, ay, az, S, dU) reduction(max : vs)
             for (std::size_t s = 0; s < count; ++s) {
                 const std::uint32_t j = idx[s];
                 const double dx = xi[0] - xp[0][j];
