@@ -1,17 +1,17 @@
 #!/usr/bin/python3
 """The energies at t = 0.8 and 1.2 against the reference, and the split of the kinetic energy at
 t = 1.2 into mean radial flow and velocity dispersion: the README's table of the viscosity's
-beta and the switch's decay (section "The kinetic energy at t = 1.2").
+beta and the switch's alpha_max (section "The kinetic energy at t = 1.2").
 
 For each run (RUNS_DIR/RUN/VTK/RUN.pvd, the output nearest each time):
 - kinetic, thermal and potential energy (evrard.py's definitions) against the reference's;
-- the kinetic energy split over --split-shells (50) shells of equal mass about the centre of mass: the mean radial
-  flow sum_s 1/2 M_s <v_r>_s^2 (<v_r>_s mass weighted), the radial dispersion
-  sum 1/2 m (v_r - <v_r>_s)^2 and the transverse motions sum 1/2 m |v - v_r r^|^2; the last two
+- the kinetic energy split over shells of equal mass about the centre of mass, --shell-particles
+  (40) particles each: the mean radial flow sum_s 1/2 M_s <v_r>_s^2 (<v_r>_s mass weighted), the
+  radial dispersion sum 1/2 m (v_r - <v_r>_s)^2 and the transverse motions sum 1/2 m |v - v_r r^|^2; the last two
   are the velocity dispersion (particles at one radius moving at different velocities); and the
   largest mass-weighted standard deviation of v_r about its shell mean, at the shock.
 
-    evrardDispersion.py RUNS_DIR RUN... [--shells N] [--split-shells S]
+    evrardDispersion.py RUNS_DIR RUN... [--shells N] [--shell-particles P]
 
 prints a Markdown table.
 """
@@ -55,8 +55,8 @@ def main():
     ap.add_argument("runs")
     ap.add_argument("names", nargs="+", help="the runs: RUNS_DIR/NAME/VTK/NAME.pvd")
     ap.add_argument("--shells", type=int, default=2000, help="the reference's shells")
-    ap.add_argument("--split-shells", type=int, default=50,
-                    help="the equal-mass shells of the kinetic energy's split (50: the README's)")
+    ap.add_argument("--shell-particles", type=int, default=40,
+                    help="particles per equal-mass shell of the kinetic energy's split (40: the README's)")
     args = ap.parse_args()
     ref = Reference(args.shells, [], max(TIMES))
     print("| run | t | kinetic / ref - 1 | thermal / ref - 1 | potential / ref - 1 | kinetic | mean radial flow"
@@ -74,7 +74,7 @@ def main():
             rel = [e[k] / r - 1 for k, r in enumerate(ref.energies(t))]
             row = f"| {name} | {t:g} | {rel[0]:+.3f} | {rel[1]:+.3f} | {rel[2]:+.3f} | {e[0]:.4f}"
             if t == SPLIT_TIME:
-                mean, disp, trans, (sigma, at) = split(a, args.split_shells)
+                mean, disp, trans, (sigma, at) = split(a, max(1, len(a["Mass"]) // args.shell_particles))
                 row += f" | {mean:.4f} | {disp:.4f} | {trans:.4f} | {disp + trans:.4f} | {sigma:.2f} ({at:.2f}) |"
             else:
                 row += " | | | | | |"
