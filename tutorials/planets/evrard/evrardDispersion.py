@@ -9,7 +9,8 @@ For each run (RUNS_DIR/RUN/VTK/RUN.pvd, the output nearest each time):
   (40) particles each: the mean radial flow sum_s 1/2 M_s <v_r>_s^2 (<v_r>_s mass weighted), the
   radial dispersion sum 1/2 m (v_r - <v_r>_s)^2 and the transverse motions
   sum 1/2 m |v - v_r r^|^2; the last two are the velocity dispersion (particles at one radius
-  moving at different velocities); and the largest mass-weighted standard deviation of v_r about its shell mean, at the shock;
+  moving at different velocities); and the largest mass-weighted standard deviation of v_r about
+  its shell mean, at the shock;
 - the smallest kinetic energy over the outputs from t = 1.0 (the minimum after the bounce, whose
   time says how late the shock crosses the mass).
 
