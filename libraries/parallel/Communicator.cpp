@@ -96,35 +96,100 @@ std::vector<char> Communicator::allgather(const std::vector<char>& mine, std::ve
     return all;
 }
 
+// The exchanges cost one message per partner, not a collective over every process (O(P)): a
+// halo or a migration touches a few neighbours whatever the number of processes. Messages of
+// zero bytes are not sent; a process's bytes to itself are copied.
+namespace {
+// Tags of the exchanges, apart from the start-up's point-to-point messages (pointToPointTag).
+constexpr int knownCountsTag = 72;
+constexpr int consensusTags[2] = {73, 74};
+// How many exchanges without known counts this process has run: every process runs the same
+// sequence (they are collective), so the count, and the tag it picks, agree across processes.
+std::uint64_t consensusExchanges = 0;
+} // namespace
+
 std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vector<char>>& send) const {
     if (size_ == 1) return send;
-    std::vector<int> sc(size_), rc(size_);
+    // Nonblocking consensus (Hoefler, Siebert & Lumsdaine, PPoPP 2010): a synchronous send to each
+    // partner, which completes only once the partner has matched it; receive whatever arrives;
+    // once all of this process's sends are matched, join a nonblocking barrier; the exchange is
+    // over when the barrier completes, as then every process's sends were matched: nothing of
+    // this exchange is still on its way. Cost: one message per partner plus the barrier
+    // (O(log P) latency).
+    //
+    // Consecutive exchanges: a process leaves the barrier once every process has joined it, and
+    // may send its next exchange's messages to a process still receiving this one's (that one
+    // joined the barrier but has not seen it complete). The next exchange's messages carry the
+    // other of two tags, so they wait for it. Two tags suffice: a process can be at most one
+    // exchange ahead of any other, as it starts exchange k + 2 only after exchange k + 1's barrier
+    // completed, which needs every process to have left exchange k.
+    for (const auto& s : send) checkSize(s.size());
+    const int tag = consensusTags[consensusExchanges++ % 2];
+    std::vector<std::vector<char>> got(size_);
+    got[rank_] = send[rank_];
+    std::vector<MPI_Request> sends;
     for (int q = 0; q < size_; ++q) {
-        checkSize(send[q].size());
-        sc[q] = static_cast<int>(send[q].size());
+        if (q == rank_ || send[q].empty()) continue;
+        sends.emplace_back();
+        MPI_Issend(send[q].data(), static_cast<int>(send[q].size()), MPI_BYTE, q, tag, MPI_COMM_WORLD, &sends.back());
     }
-    MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, MPI_COMM_WORLD);
-    return exchange(send, std::vector<std::size_t>(rc.begin(), rc.end()));
+    MPI_Request barrier = MPI_REQUEST_NULL;
+    bool inBarrier = false;
+    for (;;) {
+        int arrived = 0;
+        MPI_Message message;
+        MPI_Status status;
+        MPI_Improbe(MPI_ANY_SOURCE, tag, MPI_COMM_WORLD, &arrived, &message, &status);
+        if (arrived) {
+            int bytes = 0;
+            MPI_Get_count(&status, MPI_BYTE, &bytes);
+            std::vector<char>& in = got[status.MPI_SOURCE];
+            in.resize(static_cast<std::size_t>(bytes));
+            MPI_Mrecv(in.data(), bytes, MPI_BYTE, &message, MPI_STATUS_IGNORE);
+            continue;
+        }
+        int done = 0;
+        if (inBarrier) {
+            MPI_Test(&barrier, &done, MPI_STATUS_IGNORE);
+            if (done) break;
+        } else {
+            MPI_Testall(static_cast<int>(sends.size()), sends.data(), &done, MPI_STATUSES_IGNORE);
+            if (done) {
+                MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+                inBarrier = true;
+            }
+        }
+    }
+    return got;
 }
 
 std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vector<char>>& send,
                                                       const std::vector<std::size_t>& recvBytes) const {
     if (size_ == 1) return send;
-    std::vector<int> sc(size_), rc(size_);
+    // Both sides know who sends how much: a receive posted for each nonzero count, a send for each
+    // nonempty buffer, no collective. Messages between two processes on one tag are matched in
+    // the order they were sent, so consecutive exchanges cannot mix.
     for (int q = 0; q < size_; ++q) {
         checkSize(send[q].size());
         checkSize(recvBytes[q]);
-        sc[q] = static_cast<int>(send[q].size());
-        rc[q] = static_cast<int>(recvBytes[q]);
     }
-    std::vector<char> out, in;
-    for (const auto& s : send) out.insert(out.end(), s.begin(), s.end());
-    const std::vector<int> sd = displacements(sc), rd = displacements(rc);
-    in.resize(static_cast<std::size_t>(rd.back()) + rc.back());
-    MPI_Alltoallv(out.data(), sc.data(), sd.data(), MPI_BYTE, in.data(), rc.data(), rd.data(), MPI_BYTE,
-                  MPI_COMM_WORLD);
     std::vector<std::vector<char>> got(size_);
-    for (int q = 0; q < size_; ++q) got[q].assign(in.begin() + rd[q], in.begin() + rd[q] + rc[q]);
+    got[rank_] = send[rank_];
+    std::vector<MPI_Request> requests;
+    for (int q = 0; q < size_; ++q) {
+        if (q == rank_ || recvBytes[q] == 0) continue;
+        got[q].resize(recvBytes[q]);
+        requests.emplace_back();
+        MPI_Irecv(got[q].data(), static_cast<int>(recvBytes[q]), MPI_BYTE, q, knownCountsTag, MPI_COMM_WORLD,
+                  &requests.back());
+    }
+    for (int q = 0; q < size_; ++q) {
+        if (q == rank_ || send[q].empty()) continue;
+        requests.emplace_back();
+        MPI_Isend(send[q].data(), static_cast<int>(send[q].size()), MPI_BYTE, q, knownCountsTag, MPI_COMM_WORLD,
+                  &requests.back());
+    }
+    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
     return got;
 }
 

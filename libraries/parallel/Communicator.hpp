@@ -32,9 +32,11 @@ public:
 
     // Every process's bytes, concatenated in rank order; counts[r]: rank r's byte count.
     std::vector<char> allgather(const std::vector<char>& mine, std::vector<std::size_t>* counts = nullptr) const;
-    // send[q] goes to rank q; returns what each rank sent to this one.
+    // send[q] goes to rank q; returns what each rank sent to this one. A message per nonempty
+    // buffer and none else (O(partners), not O(P)); the end is found by a nonblocking barrier.
     std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& send) const;
-    // The same when each rank's byte count is known (recvBytes[q] from rank q): one collective less.
+    // The same when each rank's byte count is known (recvBytes[q] from rank q, which must be what
+    // rank q sends): only the messages, no barrier.
     std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& send,
                                             const std::vector<std::size_t>& recvBytes) const;
     // The root's bytes on every process.

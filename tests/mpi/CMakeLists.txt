@@ -119,3 +119,10 @@ foreach(mode shares brokenFiles)
   shizuku_test_properties(mpi_startup_${mode} PROPERTIES LABELS mpi TIMEOUT 300
     PASS_REGULAR_EXPRESSION "startup ${mode} ok")
 endforeach()
+
+# Communicator::exchange, with the receive counts known and by the nonblocking consensus, on
+# sparse random patterns (empty exchanges, silent processes, bytes to oneself, messages over
+# 1 MiB), every byte checked (SparseExchangeMpi.cpp), on 1, 2 and 3 processes.
+add_executable(mpiSparseExchange SparseExchangeMpi.cpp)
+target_link_libraries(mpiSparseExchange PRIVATE Shizuku::parallel)
+mpi_program_tests(mpi_sparseExchange mpiSparseExchange 60 "sparse exchange ok")
