@@ -2,7 +2,8 @@
 // consensus), under mpirun on 1, 2 and 3 processes, on sparse patterns every process derives
 // from one seed: empty exchanges back to back, a process that sends nothing, a process's bytes
 // to itself, pairs that send in one exchange and not in the next (so the consensus's
-// consecutive exchanges meet), and messages of more than 1 MiB. Every received buffer must have
+// consecutive exchanges meet: with one tag for all of them instead of two alternating, 3
+// processes take the next exchange's messages for this one's), and messages of more than 1 MiB. Every received buffer must have
 // the sender's byte count and every byte as the sender wrote it.
 // The root prints "sparse exchange ok" when every check passed on every process.
 #include "parallel/Communicator.hpp"
