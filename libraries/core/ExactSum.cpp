@@ -1,6 +1,8 @@
 #include "core/ExactSum.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -27,12 +29,79 @@ void ExactSum::add(std::span<const double> terms) {
     }
 }
 
+// The pairs a_i b_i in the ordinary range (no infinity or NaN, the exact product a_i·b_i a
+// multiple of 2^-1074 below 2^1023) are added as an integer product of the significands (one
+// multiplication, no fma): the same exact value as p + e, so the same sum bit for bit. The
+// products go first into windows of 8 bits: 128-bit integers of weight 2^(8j - 1074). With the
+// position of the product's last bit 8j + s (s < 8), (significand_a · 2^s) · significand_b is
+// below 2^113: one signed 64 × 64-bit multiplication and one 128-bit addition a pair. Neighbouring
+// pairs mostly hit the same window, so consecutive pairs go to different sets of windows
+// (`lanes`): their additions do not wait for each other. The windows are spread into the limbs
+// once per block of pairs. The other pairs (rare: an infinity, a NaN, a product near or below the
+// subnormal range or near DBL_MAX) take addProductUncounted, whose rounding IEEE defines.
+namespace {
+constexpr int windowBits = 8;
+constexpr int highestPosition = 2097 - 106;                 // the product's bits [position, position + 106)
+constexpr int windowCount = highestPosition / windowBits + 1;
+constexpr std::size_t lanes = 4;
+using Windows = std::array<std::array<__int128, windowCount>, lanes>;
+} // namespace
+
 void ExactSum::addProducts(std::span<const double> a, std::span<const double> b) {
     if (a.size() != b.size()) throw std::invalid_argument("ExactSum::addProducts: vectors of different lengths");
+    // A pair adds below 2^113 to one window: 2^13 pairs keep every window, and the sum of the
+    // lanes, below 2^126.
+    constexpr std::size_t block = std::size_t{1} << 13;
+    Windows windows;
+    // Adds a_i b_i to `window`; false for a pair outside the ordinary range (nothing added).
+    auto addOrdinary = [&](std::array<__int128, windowCount>& window, std::size_t i) {
+        const auto bitsA = std::bit_cast<std::uint64_t>(a[i]), bitsB = std::bit_cast<std::uint64_t>(b[i]);
+        const int biasedA = static_cast<int>((bitsA >> 52) & 0x7ff), biasedB = static_cast<int>((bitsB >> 52) & 0x7ff);
+        // x = significand · 2^(max(biased, 1) - 1075): the position of the product's last bit in
+        // units of 2^-1074 is max(biasedA, 1) + max(biasedB, 1) - 1076.
+        const int position = std::max(biasedA, 1) + std::max(biasedB, 1) - 1076;
+        if (biasedA == 0x7ff || biasedB == 0x7ff || static_cast<unsigned>(position) > static_cast<unsigned>(highestPosition)) {
+            return false;
+        }
+        constexpr std::uint64_t fractionMask = (std::uint64_t{1} << 52) - 1;
+        const std::uint64_t sigA = (bitsA & fractionMask) | (std::uint64_t{biasedA != 0} << 52);
+        const std::uint64_t sigB = (bitsB & fractionMask) | (std::uint64_t{biasedB != 0} << 52);
+        const auto p = static_cast<unsigned>(position);
+        const std::uint64_t negate = -((bitsA ^ bitsB) >> 63); // all ones for a negative product
+        const auto scaledA = static_cast<std::int64_t>(((sigA << (p % windowBits)) ^ negate) - negate);
+        window[p / windowBits] += static_cast<__int128>(scaledA) * static_cast<std::int64_t>(sigB);
+        return true;
+    };
     for (std::size_t start = 0; start < a.size();) {
-        const std::size_t end = std::min<std::size_t>(a.size(), start + normaliseEvery / 2);
-        for (std::size_t i = start; i < end; ++i) addProductUncounted(a[i], b[i]);
-        pending_ += 2 * static_cast<std::int64_t>(end - start);
+        const std::size_t end = std::min<std::size_t>(a.size(), start + block);
+        for (auto& lane : windows) lane.fill(0);
+        std::size_t i = start;
+        auto addOne = [&](std::size_t lane, std::size_t k) {
+            if (!addOrdinary(windows[lane], k)) {
+                addProductUncounted(a[k], b[k]);
+                pending_ += 2;
+            }
+        };
+        for (; i + lanes <= end; i += lanes) {
+            for (std::size_t lane = 0; lane < lanes; ++lane) addOne(lane, i + lane);
+        }
+        for (; i < end; ++i) addOne(0, i);
+        // Each window's sum over the lanes into the limbs, in 32-bit pieces: its low 64 bits
+        // shifted to their place in limbs l..l+2, its high 64 bits (signed) in limbs l+2..l+4.
+        for (int j = 0; j < windowCount; ++j) {
+            __int128 w = 0;
+            for (const auto& lane : windows) w += lane[j];
+            if (w == 0) continue;
+            const int l = j * windowBits / limbBits, shift = j * windowBits % limbBits;
+            const auto low = static_cast<unsigned __int128>(static_cast<std::uint64_t>(w)) << shift;
+            const auto high = static_cast<__int128>(static_cast<unsigned __int128>(w >> 64) << shift);
+            limb_[l] += static_cast<std::int64_t>(static_cast<std::uint64_t>(low) & 0xffffffffu);
+            limb_[l + 1] += static_cast<std::int64_t>(static_cast<std::uint64_t>(low >> 32) & 0xffffffffu);
+            limb_[l + 2] += static_cast<std::int64_t>(low >> 64) + static_cast<std::int64_t>(static_cast<std::uint64_t>(high) & 0xffffffffu);
+            limb_[l + 3] += static_cast<std::int64_t>(static_cast<std::uint64_t>(high >> 32) & 0xffffffffu);
+            limb_[l + 4] += static_cast<std::int64_t>(high >> 64);
+        }
+        pending_ += 24; // a limb took at most 24 pieces below 2^32 (four windows start in each limb)
         if (pending_ >= normaliseEvery) normalise();
         start = end;
     }

@@ -5,8 +5,8 @@
 //
 // The solver sees only this process's rows: a product y = A x of its rows (the operator fetches
 // the other processes' entries of x its rows read: a halo refresh of the iterate), and sums over
-// every process. Every dot product and norm is exact: each product a_i·b_i is added as the two
-// doubles p + e that are a_i·b_i exactly (ExactSum::addProduct), the sum is reduced across the
+// every process. Every dot product and norm is exact: each product a_i·b_i is added exactly
+// (ExactSum::addProducts: the integer product of the significands), the sum is reduced across the
 // processes as integers and rounded once. So a dot product does not depend on how the rows are
 // shared or in which order they are added, the vector updates are element by element, and a
 // product A x is each row's own sum: given the same rows in the same order, every iterate, the

@@ -189,6 +189,43 @@ TEST(ExactSum, DotProductOfExactProducts) {
     EXPECT_TRUE(std::isnan(exactDot(std::vector<double>{1e300, -1e300}, std::vector<double>{1e300, 1e300})));
 }
 
+TEST(ExactSum, ProductsOfEveryRangeGiveTheWordsOfTheirExactPairs) {
+    // addProducts takes ordinary pairs as integer products of the significands and the others
+    // (near the subnormal range, below it, near DBL_MAX) as p + e: both must give the words of
+    // the pairs added one by one as p + e (addProduct), on products straddling every range
+    // (positions of the last bit from 2^-1154 to 2^918: every product below DBL_MAX).
+    std::mt19937_64 rng(2024);
+    std::uniform_int_distribution<int> exponent(0, 2046), position(-80, 1992), coin(0, 1);
+    std::uniform_int_distribution<std::uint64_t> fraction(0, (std::uint64_t{1} << 52) - 1);
+    auto make = [&](int biased) {
+        const std::uint64_t sign = static_cast<std::uint64_t>(coin(rng)) << 63;
+        return std::bit_cast<double>(sign | (static_cast<std::uint64_t>(biased) << 52) | fraction(rng));
+    };
+    std::vector<double> a, b;
+    for (int i = 0; i < 20000; ++i) {
+        const int biasedA = exponent(rng);
+        const int biasedB = std::clamp(position(rng) + 1076 - std::max(biasedA, 1), 0, 2046);
+        a.push_back(make(biasedA));
+        b.push_back(make(biasedB));
+    }
+    for (const double z : {0.0, -0.0, 5e-324, -DBL_MIN}) { // zeros, the smallest subnormal and normal
+        a.push_back(z);
+        b.push_back(1.5);
+        a.push_back(z);
+        b.push_back(-DBL_MAX);
+    }
+    ExactSum batched, oneByOne;
+    batched.addProducts(a, b);
+    for (std::size_t i = 0; i < a.size(); ++i) oneByOne.addProduct(a[i], b[i]);
+    EXPECT_EQ(batched.toWords(), oneByOne.toWords());
+    EXPECT_SAME_BITS(batched.value(), oneByOne.value());
+    // Cancelling halves: the same pairs with one factor negated leave exactly zero.
+    std::vector<double> minusB(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) minusB[i] = -b[i];
+    batched.addProducts(a, minusB);
+    EXPECT_SAME_BITS(batched.value(), 0.0);
+}
+
 TEST(ExactSum, RefusesWordsOfAnotherSize) {
     EXPECT_THROW(ExactSum::fromWords(std::vector<std::int64_t>(3, 0)), std::invalid_argument);
 }
