@@ -36,7 +36,9 @@ TEST(SerialOrder, ImageKeysFollowTheSerialCreationOrderOfImagesCornersIncluded) 
             const std::uint64_t key = s < p.size() ? parallel::realKey(s)
                                                    : parallel::imageKey(parallel::realKey(p.ghostOwner(s)),
                                                                         p.ghostShift(s), dim);
-            if (s > 0) ASSERT_GT(key, last) << dim << "D, slot " << s << " of " << p.total();
+            if (s > 0) {
+                ASSERT_GT(key, last) << dim << "D, slot " << s << " of " << p.total();
+            }
             last = key;
         }
     }
