@@ -11,6 +11,7 @@
 //   - the owners a distributed Decomposition gives its particles are the ones one process cutting
 //     the whole curve gives, as the cuts are made, kept within the threshold and made again.
 // The root prints "distributed sort ok" when every check passed on every process.
+#include "MpiCheck.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/Decomposition.hpp"
 #include "parallel/DistributedSort.hpp"
@@ -26,13 +27,7 @@ using namespace shizuku::parallel;
 
 namespace {
 
-struct Check {
-    bool ok = true;
-    void expect(bool pass, const std::string& what) {
-        if (!pass) std::printf("FAIL (rank %d): %s\n", Communicator::world().rank(), what.c_str());
-        ok = ok && pass;
-    }
-};
+using shizuku::test::Check;
 
 // This process's share [begin, end) of n elements dealt out in proportion to `weights` (one per
 // process; a zero weight leaves a process empty).

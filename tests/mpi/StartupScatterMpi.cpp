@@ -11,6 +11,7 @@
 //     for it to end the run: rootEndsWithin 0).
 // The root prints "startup scatter ok" when every check passed on every process.
 #include "core/Error.hpp"
+#include "MpiCheck.hpp"
 #include "parallel/RootOnly.hpp"
 #include "parallel/ScatterShares.hpp"
 
@@ -23,13 +24,7 @@ using namespace shizuku::parallel;
 
 namespace {
 
-struct Check {
-    bool ok = true;
-    void expect(bool pass, const std::string& what) {
-        if (!pass) std::printf("FAIL (rank %d): %s\n", Communicator::world().rank(), what.c_str());
-        ok = ok && pass;
-    }
-};
+using shizuku::test::Check;
 
 // Particle i of the serial order, as the root "read" it.
 double massOf(std::size_t i) { return 0.5 + 0.25 * static_cast<double>(i); }
