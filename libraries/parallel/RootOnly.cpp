@@ -88,8 +88,7 @@ void onRootAlone(const Communicator& comm, const std::function<void()>& work, st
     comm.broadcast(outcome);
     if (outcome.empty()) return;
     // The root reports and ends the run (MPI_Abort ends this process too, wherever it waits).
-    const auto until = std::chrono::steady_clock::now() + rootEndsWithin;
-    while (std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(rootEndsWithin);
     rethrow(outcome);
 }
 

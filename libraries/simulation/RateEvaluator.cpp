@@ -91,10 +91,7 @@ void RateEvaluator::collectActive() {
 }
 
 void RateEvaluator::drift(const SlotDrift& drift, const std::vector<std::string>& written, EvaluationSet next) {
-    if (!dist_ || next == EvaluationSet::all) {
-        drift(0, particles_.size(), true);
-        return;
-    }
+    if (!dist_ || next == EvaluationSet::all) return Evaluator::drift(drift, written, next); // the real particles
     // The remote ghosts get what their owners wrote since the last exchange (the kicks, the bins,
     // the rates), the periodic images first as refresh() sends them; then everyone drifts alike.
     particles_.updateGhosts(particles_.fieldNames());
