@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/FieldNames.hpp"
+#include "neighbours/CutoffTree.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -208,20 +209,69 @@ void NeighbourSearch::buildCandidates(const Particles& p) {
     const double* xs1 = dim > 1 ? xs[1].data() : xs0;
     const double* xs2 = dim > 2 ? xs[2].data() : xs0;
     const double w1 = dim > 1 ? 1.0 : 0.0, w2 = dim > 2 ? 1.0 : 0.0;
+    // The pair criterion, one expression for both searches: they find the same pairs.
+    auto pairs = [&](const double* xi, double ci, std::size_t s) {
+        const double d0 = xi[0] - xs0[s], d1 = w1 * (xi[1] - xs1[s]), d2 = w2 * (xi[2] - xs2[s]);
+        const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+        const double c = std::max(ci, cs[s]);
+        return r2 < c * c;
+    };
+    lastSearchUsedTree_ = useTree(p);
+    if (!lastSearchUsedTree_) {
+        buildRows(candidates_, n, [&] {
+            return [&](std::size_t i, std::vector<std::uint32_t>& out) {
+                const double xi[3] = {x[0][i], dim > 1 ? x[1][i] : 0.0, dim > 2 ? x[2][i] : 0.0};
+                const double ci = cutoff_[i];
+                grid_.forEachRun(xi, [&](std::size_t b, std::size_t e) {
+                    for (std::size_t s = b; s < e; ++s) {
+                        if (pairs(xi, ci, s) && items[s] != i) out.push_back(items[s]);
+                    }
+                });
+            };
+        });
+        return;
+    }
+    // The tree over the grid's slots; each row's slots sorted, so that the row is the one the
+    // grid's scan (cells in linear order, slots in order within them) would give.
+    CutoffTree tree;
+    tree.build(dim, {xs0, xs1, xs2}, cs.data(), total);
     buildRows(candidates_, n, [&] {
-        return [&](std::size_t i, std::vector<std::uint32_t>& out) {
+        return [&, slots = std::vector<std::uint32_t>()](std::size_t i, std::vector<std::uint32_t>& out) mutable {
             const double xi[3] = {x[0][i], dim > 1 ? x[1][i] : 0.0, dim > 2 ? x[2][i] : 0.0};
             const double ci = cutoff_[i];
-            grid_.forEachRun(xi, [&](std::size_t b, std::size_t e) {
-                for (std::size_t s = b; s < e; ++s) {
-                    const double d0 = xi[0] - xs0[s], d1 = w1 * (xi[1] - xs1[s]), d2 = w2 * (xi[2] - xs2[s]);
-                    const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
-                    const double c = std::max(ci, cs[s]);
-                    if (r2 < c * c && items[s] != i) out.push_back(items[s]);
-                }
+            slots.clear();
+            tree.forEachNear(xi, ci, [&](std::uint32_t s) {
+                if (pairs(xi, ci, s) && items[s] != i) slots.push_back(s);
             });
+            std::sort(slots.begin(), slots.end());
+            for (std::uint32_t s : slots) out.push_back(items[s]);
         };
     });
+}
+
+bool NeighbourSearch::useTree(const Particles& p) {
+    // The grid tests every particle of the 3^D cells around each real particle: in a uniform 3D
+    // box about 600 tests per particle for 80 candidates, and then it is twice as fast as the
+    // tree; where a few cells, sized for the largest cutoff, hold a dense core, far more (tens of
+    // thousands per particle in a collapsing cloud), and the tree is faster. The tree needs
+    // finite positions (a blown-up particle, which the watchdog reports, keeps the grid).
+    gridTests_ = 0;
+    const std::size_t n = p.size();
+    if (n == 0) return false;
+    const int dim = p.dim();
+    const auto x = positions(p);
+    double tests = 0;
+    bool finite = true;
+#pragma omp parallel for schedule(static) reduction(+ : tests) reduction(&& : finite)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double xi[3] = {x[0][i], dim > 1 ? x[1][i] : 0.0, dim > 2 ? x[2][i] : 0.0};
+        finite = finite && std::isfinite(xi[0]) && std::isfinite(xi[1]) && std::isfinite(xi[2]);
+        grid_.forEachRun(xi, [&](std::size_t b, std::size_t e) { tests += static_cast<double>(e - b); });
+    }
+    gridTests_ = tests / static_cast<double>(n);
+    if (!finite) return false;
+    if (search_ != CandidateSearch::automatic) return search_ == CandidateSearch::tree;
+    return gridTests_ > treeThreshold;
 }
 
 bool NeighbourSearch::refresh(Particles& p) {

@@ -24,8 +24,24 @@
 
 namespace shizuku {
 
+// How prepare() finds the candidates: over the cell grid (cells as wide as the largest cutoff),
+// over a k-d tree of the cutoffs (CutoffTree.hpp; never with a non-finite position: the grid
+// then), or automatically (README.md, "Two searches"). Both give the same list, row for row in
+// the same order, so every pass sums in the same order: the choice costs time, never a bit.
+enum class CandidateSearch { automatic, grid, tree };
+
 class NeighbourSearch {
 public:
+    // automatic (the default): the tree where the grid would test more than treeThreshold
+    // particles per particle (a dense core in cells sized for the vacuum's large supports).
+    void setCandidateSearch(CandidateSearch search) { search_ = search; }
+    static constexpr double treeThreshold = 2000;
+    // Whether the last prepare() searched with the tree.
+    bool lastSearchUsedTree() const { return lastSearchUsedTree_; }
+    // The grid's tests per real particle (the particles of the 3^D cells around each) at the last
+    // prepare(), which the automatic choice compares with treeThreshold.
+    double gridTestsPerParticle() const { return gridTests_; }
+
     // A distributed run's part of the search (SearchDistribution.hpp); null: serial. Not owned.
     void distribute(SearchDistribution* distribution) { dist_ = distribution; }
     SearchDistribution* distribution() const { return dist_; }
@@ -77,6 +93,7 @@ private:
     void sortByCell(Particles& p, bool reorder);
     void addPeriodicImages(Particles& p, const Domain& domain);
     void buildCandidates(const Particles& p);
+    bool useTree(const Particles& p);
     void keepBuildPositions(const Particles& p);
 
     CellGrid grid_;
@@ -89,6 +106,9 @@ private:
     std::size_t real_ = 0, ghosts_ = 0;      // the particle set prepared
     bool prepared_ = false;
     NeighbourList candidates_;
+    CandidateSearch search_ = CandidateSearch::automatic;
+    bool lastSearchUsedTree_ = false;
+    double gridTests_ = 0;
     SearchDistribution* dist_ = nullptr;
 };
 

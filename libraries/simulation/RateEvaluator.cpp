@@ -149,6 +149,7 @@ void RateEvaluator::solveSmoothingLengths(bool partial, bool startup) {
             search_.prepare(particles_, pipeline_.domain(), cutoff);
             rebuildNeighbours_ = false;
             ++listBuilds_;
+            if (search_.lastSearchUsedTree()) ++treeListBuilds_;
         }
         ScopedStage t(timers_, "smoothing length");
         if (partial) collectActive(); // after prepare(), which may have re-sorted the particles

@@ -79,6 +79,8 @@ public:
     std::uint64_t particleUpdates() const { return particleUpdates_; }
     std::uint64_t hSolved() const { return hSolved_; } // particles whose h was solved
     std::uint64_t listBuilds() const { return listBuilds_; }
+    // Of those, the lists whose candidates the k-d tree found (neighbours/NeighbourSearch.hpp).
+    std::uint64_t treeListBuilds() const { return treeListBuilds_; }
     int maxHIterations() const { return maxHIterations_; }
     std::uint64_t hIterations() const { return hIterations_; } // Σ iterations over hSolved()
 
@@ -109,6 +111,7 @@ private:
     std::vector<std::uint32_t> solved_; // active_ and the particles they read (h solve)
     std::vector<double> needed_;        // scratch of collectActive(), per slot (remote ghosts: for their owners)
     std::uint64_t evaluations_ = 0, pairCount_ = 0, particleUpdates_ = 0, hSolved_ = 0, listBuilds_ = 0;
+    std::uint64_t treeListBuilds_ = 0;
     int maxHIterations_ = 0;
     std::uint64_t hIterations_ = 0;
 };

@@ -188,10 +188,12 @@ std::string Simulation::finalReport() const {
     s += fmt::format("      {:.4g} us per particle-update, {:.4g} particle-updates/s, {} bytes/particle\n",
                      1e6 * wall / particleSteps, particleSteps / std::max(wall, 1e-12),
                      particles_.bytesPerParticle());
-    s += fmt::format("      worst smoothing-length iterations {} (mean {:.3g}), pair list built {} times (skin {:g})\n",
+    const std::uint64_t treeBuilds = evaluator_.treeListBuilds();
+    s += fmt::format("      worst smoothing-length iterations {} (mean {:.3g}), pair list built {} times (skin {:g}){}\n",
                      evaluator_.maxHIterations(),
                      hSolved ? static_cast<double>(across(evaluator_.hIterations())) / hSolved : 0.0,
-                     evaluator_.listBuilds(), pipeline_.neighbourSettings().skin);
+                     evaluator_.listBuilds(), pipeline_.neighbourSettings().skin,
+                     treeBuilds ? fmt::format(", {} of them by the k-d tree", treeBuilds) : "");
     if (distributed_) {
         // The halo's cost: remote ghosts per real particle now, bytes sent between processes per
         // particle-update over the run (migration, halo builds and exchanges).

@@ -17,10 +17,13 @@
 // The particles are a cubic lattice filling the sphere (uniform density), each moved radially
 // from r to R (r/R)^(3/(3-a)): the mass inside r' is then M (r'/R)^(3-a), the mass of the power
 // law, and the particles keep equal masses. A lattice's rows through the centre stay rows under
-// the radial stretch; `jitter` breaks them (README.md, "Jitter").
+// the radial stretch; `jitter` breaks them (README.md, "Jitter"). `placement: shells` instead puts
+// the particles on concentric shells one local spacing thick, as equilibriumBody does (README.md,
+// "Shells"): no rows and the same spacing along the radius as across it.
 #include "core/Error.hpp"
 #include "eos/Materials.hpp"
 #include "init/BallShape.hpp"
+#include "init/equilibriumBody/ShellPlacement.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -48,6 +51,7 @@ public:
         const int material = materials.index(p_.word("material"), p_.dict(), "material");
         const EquationOfState& eos = materials.eos(material);
         const double u = internalEnergy(eos);
+        if (p_.word("placement") == "shells") return onShells(material, eos, u);
         const double R = radius_, M = p_.real("mass"), a = exponent_;
         // The uniform lattice: spacing for the requested count, points at cell centres (none at
         // the centre, where the stretched density is singular for a > 0), symmetric about it.
@@ -86,6 +90,54 @@ public:
     }
 
 private:
+    // The power law as a one-layer radial profile for the shell placement of equilibriumBody:
+    // m(r) = M (r/R)^(3-a) and rho(r) tabulated on radii spaced evenly in log r from 1e-9 R (the
+    // interpolation's cubic Hermite m(r) with the exact slopes 4 pi r^2 rho, linear rho), and r = 0.
+    hydrostatic::Profile powerLawProfile() const {
+        const double R = radius_, M = p_.real("mass"), a = exponent_;
+        const double rhoScale = (3.0 - a) * M / (4.0 * pi * std::pow(R, 3.0 - a));
+        hydrostatic::Profile profile;
+        profile.radius = R;
+        profile.mass = M;
+        hydrostatic::LayerTable t;
+        const int points = 20000;
+        for (int k = 0; k <= points; ++k) {
+            const double r = k == 0 ? 0.0 : R * std::pow(1e-9, 1.0 - static_cast<double>(k) / points);
+            t.r.push_back(r);
+            t.m.push_back(M * std::pow(r / R, 3.0 - a));
+            t.P.push_back(0.0);
+            t.rho.push_back(rhoScale * std::pow(k == 0 ? R * 1e-9 : r, -a));
+        }
+        t.r.back() = R;
+        t.m.back() = M;
+        profile.layers.push_back(std::move(t));
+        profile.centralDensity = profile.layers[0].rho.front();
+        return profile;
+    }
+
+    // `placement: shells`: equal-mass particles on concentric shells one local spacing thick
+    // (libraries/init/equilibriumBody/ShellPlacement.hpp), a particle at the centre whose density
+    // is the mean density of the sphere holding its mass.
+    std::vector<PlacedParticle> onShells(int material, const EquationOfState& eos, double u) const {
+        const double R = radius_, M = p_.real("mass"), a = exponent_;
+        const double rhoScale = (3.0 - a) * M / (4.0 * pi * std::pow(R, 3.0 - a));
+        const hydrostatic::Profile profile = powerLawProfile();
+        const hydrostatic::ShellPlan plan =
+            hydrostatic::placeOnShells(profile, M / static_cast<double>(p_.integer("particles")));
+        std::vector<PlacedParticle> out;
+        out.reserve(plan.particles.size());
+        for (const auto& q : plan.particles) {
+            const double rCentre = profile.radiusOfMass(q.mass);
+            const double rho = q.r > 0 ? rhoScale * std::pow(q.r, -a) : q.mass / (4.0 * pi / 3.0 * std::pow(rCentre, 3));
+            std::array<double, 3> x{};
+            for (int k = 0; k < 3; ++k) x[k] = centre_[k] + q.x[k];
+            out.push_back({x, q.mass, rho, eos.pressure(rho, u), u, material});
+        }
+        spdlog::info("powerLawSphere: R = {:.6g}, M = {:.6g}, rho = {:.6g} r^-{:g}; {} particles of mass {:.6g} on {} "
+                     "shells", R, M, rhoScale, a, out.size(), plan.particles.front().mass, plan.shells);
+        return out;
+    }
+
     // Moves each lattice point by (jitter · spacing) · (ξ − ½) per coordinate, ξ uniform in [0, 1)
     // from a 64-bit Mersenne twister seeded with `seed` (its 53 high bits: the same points on every
     // platform, which std::uniform_real_distribution does not promise). A point moved out of the
@@ -143,6 +195,9 @@ SHIZUKU_REGISTER(shapeRegistry(),
           .atLeast(1)
           .require(),
       ParamSpec::requiredWord("material", "a material of constant/materials"),
+      ParamSpec::word("placement", "lattice", "lattice (a cubic lattice stretched radially) or shells (concentric "
+                                              "shells one local spacing thick, as equilibriumBody places them)",
+                      {"lattice", "shells"}),
       ParamSpec::real("jitter", 0, "each lattice point moved at random by up to jitter/2 of the spacing per coordinate "
                                    "before the stretch (0: the lattice itself), which breaks its rows through the centre")
           .atLeast(0).below(1),
@@ -155,6 +210,10 @@ SHIZUKU_REGISTER(shapeRegistry(),
                                                "(system/sphSchemes): use dimension 3", dim));
          }
          if (p.reals("centre").size() != 3) throw p.error("centre", "expected 3 coordinates");
+         if (p.word("placement") == "shells" && p.given("jitter")) {
+             throw p.error("jitter", "jitter moves the points of the lattice, and placement is shells (no lattice, no "
+                                     "rows to break): remove jitter, or use placement: lattice");
+         }
          if (p.given("seed") && p.real("jitter") == 0) {
              throw p.error("seed", "seed sets jitter's random numbers, and jitter is 0: give jitter > 0 as well, or "
                                    "remove seed");

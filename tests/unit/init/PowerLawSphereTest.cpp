@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace shizuku;
@@ -155,6 +157,60 @@ TEST(PowerLawSphere, JitterBreaksTheLatticeRowsAndKeepsTheProfile) {
     EXPECT_TRUE(differs);
 }
 
+// placement: shells puts the particles on concentric shells one local spacing thick (the shell
+// placement of equilibriumBody): exactly the requested count, one particle at the centre, the
+// enclosed mass at every shell (the shells inside and half its own) that of the power law to
+// round-off, the power law's density at every other particle, no two particles on one ray, and
+// spacings as wide across the radius as along it (the stretched lattice's are 1.5 times wider
+// along it).
+TEST(PowerLawSphere, ShellPlacementMatchesTheMassAtEveryShellWithoutRays) {
+    const std::array<double, 3> c{1, -2, 0.5};
+    Particles p = generate(replaced(cloud, "      particles: 6000\n", "      particles: 6000\n      placement: shells\n"), 3);
+    ASSERT_EQ(p.size(), 6000u);
+    const auto& m = p.scalar(field::mass);
+    const auto& rho = p.scalar(field::density);
+    std::vector<double> r = radii(p, c);
+    std::vector<std::pair<double, std::size_t>> byRadius;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        EXPECT_NEAR(m[i], 2.0 / 6000, 1e-15);
+        byRadius.push_back({r[i], i});
+    }
+    std::sort(byRadius.begin(), byRadius.end());
+    ASSERT_LT(byRadius[0].first, 1e-12);  // the centre particle
+    ASSERT_GT(byRadius[1].first, 0.01);   // and only one there
+    EXPECT_GT(rho[byRadius[0].second], rho[byRadius[1].second]);
+    EXPECT_EQ(collinearPairs(p, c), 0u);
+    // The shells: runs of equal radius.
+    std::vector<double> shellRadius;
+    std::vector<std::size_t> shellCount;
+    for (std::size_t k = 1; k < byRadius.size(); ++k) {
+        const double rk = byRadius[k].first;
+        EXPECT_NEAR(rho[byRadius[k].second], 2.0 / (2 * pi * 1.5 * 1.5 * rk), 1e-12 * rho[byRadius[k].second]);
+        if (shellRadius.empty() || rk > shellRadius.back() * (1 + 1e-9)) {
+            shellRadius.push_back(rk);
+            shellCount.push_back(0);
+        }
+        ++shellCount.back();
+    }
+    ASSERT_GT(shellRadius.size(), 10u);
+    double inside = 1; // particles, the centre's included
+    double worstRatio = 1;
+    for (std::size_t s = 0; s < shellRadius.size(); ++s) {
+        const double n = static_cast<double>(shellCount[s]);
+        const double enclosed = (inside + 0.5 * n) * 2.0 / 6000;
+        EXPECT_NEAR(enclosed, 2.0 * (shellRadius[s] / 1.5) * (shellRadius[s] / 1.5), 1e-9) << "shell " << s;
+        inside += n;
+        if (s == 0 || s + 1 == shellRadius.size()) continue;
+        // Along the radius: half the distance to the next shell plus half to the one before;
+        // across it: the square root of the area each particle has on its sphere.
+        const double along = 0.5 * (shellRadius[s + 1] - shellRadius[s - 1]);
+        const double across = std::sqrt(4 * pi * shellRadius[s] * shellRadius[s] / n);
+        worstRatio = std::max(worstRatio, std::max(along / across, across / along));
+    }
+    EXPECT_LT(worstRatio, 1.25);
+    RecordProperty("worstSpacingRatio", std::to_string(worstRatio));
+}
+
 // a = 0 is the lattice sphere itself: uniform density 3M / (4 pi R^3), no stretch.
 TEST(PowerLawSphere, ExponentZeroIsTheUniformSphere) {
     Particles p = generate(replaced(cloud, "exponent: 1", "exponent: 0"), 3);
@@ -177,6 +233,10 @@ TEST(PowerLawSphere, RefusesBadInput) {
     expectError(replaced(cloud, "      particles: 6000\n", ""), 3, "regions[0].shape.particles", "");
     expectError(replaced(cloud, "      particles: 6000\n", "      particles: 6000\n      jitter: 1\n"), 3,
                 "regions[0].shape.jitter", "");
+    expectError(replaced(cloud, "      particles: 6000\n", "      particles: 6000\n      placement: grid\n"), 3,
+                "regions[0].shape.placement", "shells");
+    expectError(replaced(cloud, "      particles: 6000\n", "      particles: 6000\n      placement: shells\n      jitter: 0.2\n"),
+                3, "regions[0].shape.jitter", "placement is shells");
     expectError(replaced(cloud, "      particles: 6000\n", "      particles: 6000\n      seed: 3\n"), 3,
                 "regions[0].shape.seed", "give jitter > 0");
 }

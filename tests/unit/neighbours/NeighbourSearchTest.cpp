@@ -532,3 +532,103 @@ TEST(NeighbourSearch, ListAtRestIsReusableWhereTheBoxIsMillionsOfSupportsLong) {
 
 } // namespace
 } // namespace shizuku::test
+
+namespace shizuku::test {
+namespace {
+
+// The candidates of both searches for the same particles and cutoffs, and whether the automatic
+// choice took the tree.
+struct BothSearches {
+    NeighbourList grid, tree;
+    bool automaticTookTree = false;
+    double gridTests = 0; // per particle, as the automatic choice counted them
+};
+
+BothSearches searchBothWays(int dim, const Domain& d, const std::vector<Vec>& x, const std::vector<double>& cutoff) {
+    BothSearches out;
+    for (CandidateSearch how : {CandidateSearch::grid, CandidateSearch::tree, CandidateSearch::automatic}) {
+        Particles p = makeParticles(dim, x);
+        NeighbourSearch search;
+        search.setCandidateSearch(how);
+        search.prepare(p, d, cutoff);
+        EXPECT_EQ(search.lastSearchUsedTree(), how == CandidateSearch::tree || (how == CandidateSearch::automatic &&
+                                                                               search.lastSearchUsedTree()));
+        if (how == CandidateSearch::grid) out.grid = search.candidates();
+        if (how == CandidateSearch::tree) out.tree = search.candidates();
+        if (how == CandidateSearch::automatic) {
+            out.automaticTookTree = search.lastSearchUsedTree();
+            out.gridTests = search.gridTestsPerParticle();
+        }
+    }
+    return out;
+}
+
+void expectSameLists(const NeighbourList& a, const NeighbourList& b) {
+    EXPECT_GT(a.entries, 0u);
+    EXPECT_EQ(a.entries, b.entries);
+    EXPECT_EQ(a.offset, b.offset);
+    EXPECT_EQ(a.farCount, b.farCount);
+    EXPECT_EQ(a.words, b.words);
+}
+
+// The k-d tree finds the grid's candidates, row for row in the grid's order (so that every pass
+// sums in the same order and a run gives the same bits whichever search built its list), on
+// every cloud of the brute-force test: 1D to 3D, uniform and clustered, open and periodic (the
+// ghosts are searched too), constant and variable cutoffs.
+class TreeVsGridSearch : public ::testing::TestWithParam<Case> {};
+
+TEST_P(TreeVsGridSearch, SameCandidatesInTheSameOrder) {
+    const Case c = GetParam();
+    const Domain d = caseDomain(c);
+    std::mt19937_64 rng(99 + 17 * c.dim + 3 * static_cast<int>(c.cloud) + 7 * static_cast<int>(c.periodic));
+    const std::size_t n = caseCount(c.dim, c.cloud);
+    const std::vector<Vec> x = makeCloud(d, n, c.cloud, rng);
+    std::uniform_real_distribution<double> u(0.25, 1.0);
+    std::vector<double> cutoff(n, caseHmax(c.dim));
+    if (c.variableH) {
+        for (double& h : cutoff) h *= u(rng);
+    }
+    const BothSearches both = searchBothWays(c.dim, d, x, cutoff);
+    expectSameLists(both.grid, both.tree);
+}
+
+INSTANTIATE_TEST_SUITE_P(Clouds, TreeVsGridSearch, ::testing::ValuesIn(allCases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return caseName(info.param); });
+
+// A centrally condensed cloud, M(<r) = sqrt(r) in the unit sphere (rho ~ r^-2.5, as a collapsing
+// cloud's core), with cutoffs for 60 neighbours at the local density: 0.008 at r = 0.01, 0.4 at
+// the surface. The grid's cells must be 0.4 wide, so the 27 around a particle of the core hold
+// most of the cloud (thousands of tests per particle, above NeighbourSearch::treeThreshold).
+// The automatic choice takes the tree there, which gives the same list; in a uniform box (about
+// 200 tests per particle here) it keeps the grid.
+TEST(NeighbourSearch, CentrallyCondensedCloudIsSearchedWithTheTree) {
+    const Domain d = makeDomain(3, {-2, -2, -2}, {2, 2, 2}, {false, false, false});
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double pi = 3.14159265358979323846;
+    const std::size_t n = 6000;
+    std::vector<Vec> x(n);
+    std::vector<double> cutoff(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        // M(<r) = sqrt(r): r = uniform^2; an isotropic direction.
+        const double q = u(rng), r = std::max(q * q, 1e-4), z = 2 * u(rng) - 1, phi = 2 * pi * u(rng);
+        const double s = std::sqrt(1 - z * z);
+        x[i] = {r * s * std::cos(phi), r * s * std::sin(phi), r * z};
+        const double perVolume = n * 0.5 / std::sqrt(r) / (4 * pi * r * r); // n dM/dV
+        cutoff[i] = std::cbrt(60.0 / (perVolume * 4.0 / 3.0 * pi));
+    }
+    const BothSearches both = searchBothWays(3, d, x, cutoff);
+    expectSameLists(both.grid, both.tree);
+    EXPECT_TRUE(both.automaticTookTree);
+    RecordProperty("condensedGridTestsPerParticle", std::to_string(both.gridTests));
+
+    const Domain box = makeDomain(3, {0, 0, 0}, {1, 1, 1}, {true, true, true});
+    std::vector<Vec> uniform = makeCloud(box, n, Cloud::Uniform, rng);
+    const BothSearches inBox = searchBothWays(3, box, uniform, std::vector<double>(n, 0.1));
+    expectSameLists(inBox.grid, inBox.tree);
+    EXPECT_FALSE(inBox.automaticTookTree);
+    RecordProperty("boxGridTestsPerParticle", std::to_string(inBox.gridTests));
+}
+
+} // namespace
+} // namespace shizuku::test
