@@ -48,8 +48,6 @@ public:
         }
     }
 
-    std::size_t bytes() const { return nodes_.capacity() * sizeof(Node) + point_.capacity() * sizeof(std::uint32_t); }
-
 private:
     struct Node {
         double lo[3]{}, hi[3]{}; // the box of its points

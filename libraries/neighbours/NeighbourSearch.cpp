@@ -252,8 +252,8 @@ void NeighbourSearch::buildCandidates(const Particles& p) {
 bool NeighbourSearch::useTree(const Particles& p) {
     // The grid tests every particle of the 3^D cells around each real particle: in a uniform 3D
     // box about 600 tests per particle for 80 candidates, and then it is twice as fast as the
-    // tree; where a few cells, sized for the largest cutoff, hold a dense core, far more (tens of
-    // thousands per particle in a collapsing cloud), and the tree is faster. The tree needs
+    // tree; where a few cells, sized for the largest cutoff, hold a dense core, far more (over
+    // 10 000 per particle in a collapsing cloud), and the tree is faster. The tree needs
     // finite positions (a blown-up particle, which the watchdog reports, keeps the grid).
     gridTests_ = 0;
     const std::size_t n = p.size();

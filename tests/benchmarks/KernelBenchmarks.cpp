@@ -1,6 +1,7 @@
 // Micro-benchmarks (Google Benchmark): kernel evaluation, neighbour search, smoothing length
 // and the formulation passes on a uniform periodic box.
 #include "BoxCase.hpp"
+#include "JitteredLattice.hpp"
 
 #include "core/FieldNames.hpp"
 #include "kernels/Kernel.hpp"
@@ -15,6 +16,7 @@
 #include <benchmark/benchmark.h>
 
 using namespace shizuku;
+using shizuku::bench::Lattice;
 
 namespace {
 
@@ -32,38 +34,6 @@ BENCHMARK(BM_KernelGradient<kernels::CubicSpline, 3>);
 BENCHMARK(BM_KernelGradient<kernels::QuinticSpline, 3>);
 BENCHMARK(BM_KernelGradient<kernels::WendlandC2, 3>);
 BENCHMARK(BM_KernelGradient<kernels::WendlandC4, 3>);
-
-// A jittered periodic lattice in the unit box, `side` per dimension, density 1, h from eta = 1.2348.
-struct Lattice {
-    Particles p{3};
-    Domain domain;
-    std::vector<double> h;
-    explicit Lattice(int side) {
-        const std::size_t n = static_cast<std::size_t>(side) * side * side;
-        p.addScalar(field::mass);
-        p.resize(n);
-        domain.dim = 3;
-        for (int k = 0; k < 3; ++k) {
-            domain.max[k] = 1;
-            domain.periodic[k] = true;
-        }
-        std::mt19937_64 rng(1);
-        std::uniform_real_distribution<double> u(-0.1, 0.1);
-        const double dx = 1.0 / side;
-        std::size_t i = 0;
-        for (int c = 0; c < side; ++c) {
-            for (int b = 0; b < side; ++b) {
-                for (int a = 0; a < side; ++a, ++i) {
-                    const int idx[3] = {a, b, c};
-                    for (int k = 0; k < 3; ++k) p.component(field::position, k)[i] = (idx[k] + 0.5 + u(rng)) * dx;
-                    p.scalar(field::mass)[i] = dx * dx * dx;
-                    p.ids()[i] = static_cast<std::int64_t>(i);
-                }
-            }
-        }
-        h.assign(n, 1.2348 * dx);
-    }
-};
 
 // Neighbour search from scratch (wrap, sort, images, grid, candidate list with a 10 % skin),
 // per particle; what a list rebuild costs.

@@ -4,6 +4,8 @@
 // cutoffs for 50 neighbours plus a 10 % skin (the grid's cells must hold the largest, the
 // surface's). Counter `grid tests/particle`: what the automatic choice compares with
 // NeighbourSearch::treeThreshold. Run with OMP_NUM_THREADS=1 for the per-thread figures.
+#include "JitteredLattice.hpp"
+
 #include "core/FieldNames.hpp"
 #include "core/Particles.hpp"
 #include "neighbours/Domain.hpp"
@@ -28,30 +30,14 @@ struct Cloud {
     std::vector<double> cutoff;
 };
 
-// side^3 points of a periodic unit box, each moved by up to 0.1 spacing; cutoff 1.1 * 2 * 1.2348 dx.
+// The benchmarks' jittered lattice (a unit periodic box, side^3 points each moved by up to 0.1
+// spacing); cutoff 1.1 * 2 * h, h = 1.2348 spacing.
 Cloud box(int side) {
+    bench::Lattice l(side);
     Cloud c;
-    const std::size_t n = static_cast<std::size_t>(side) * side * side;
-    c.p.resize(n);
-    c.domain.dim = 3;
-    for (int k = 0; k < 3; ++k) {
-        c.domain.max[k] = 1;
-        c.domain.periodic[k] = true;
-    }
-    std::mt19937_64 rng(1);
-    std::uniform_real_distribution<double> u(-0.1, 0.1);
-    const double dx = 1.0 / side;
-    std::size_t i = 0;
-    for (int z = 0; z < side; ++z) {
-        for (int y = 0; y < side; ++y) {
-            for (int x = 0; x < side; ++x, ++i) {
-                const int idx[3] = {x, y, z};
-                for (int k = 0; k < 3; ++k) c.p.component(field::position, k)[i] = (idx[k] + 0.5 + u(rng)) * dx;
-                c.p.ids()[i] = static_cast<std::int64_t>(i);
-            }
-        }
-    }
-    c.cutoff.assign(n, 1.1 * 2 * 1.2348 * dx);
+    c.p = std::move(l.p);
+    c.domain = l.domain;
+    c.cutoff.assign(l.h.size(), 1.1 * 2 * l.h[0]);
     return c;
 }
 

@@ -71,7 +71,7 @@ public:
         if (offsets.empty()) throw p_.error("particles", "the lattice holds no point inside the sphere");
         const double m = M / static_cast<double>(offsets.size());
         const double power = 3.0 / (3.0 - a);
-        const double rhoScale = (3.0 - a) * M / (4.0 * pi * std::pow(R, 3.0 - a));
+        const double rhoScale = densityScale();
         std::vector<PlacedParticle> out;
         out.reserve(offsets.size());
         for (const auto& d : offsets) {
@@ -90,12 +90,17 @@ public:
     }
 
 private:
+    // rho = densityScale() r^-a: the power law's coefficient (3 - a) M / (4 pi R^(3-a)).
+    double densityScale() const {
+        return (3.0 - exponent_) * p_.real("mass") / (4.0 * pi * std::pow(radius_, 3.0 - exponent_));
+    }
+
     // The power law as a one-layer radial profile for the shell placement of equilibriumBody:
     // m(r) = M (r/R)^(3-a) and rho(r) tabulated on radii spaced evenly in log r from 1e-9 R (the
     // interpolation's cubic Hermite m(r) with the exact slopes 4 pi r^2 rho, linear rho), and r = 0.
     hydrostatic::Profile powerLawProfile() const {
         const double R = radius_, M = p_.real("mass"), a = exponent_;
-        const double rhoScale = (3.0 - a) * M / (4.0 * pi * std::pow(R, 3.0 - a));
+        const double rhoScale = densityScale();
         hydrostatic::Profile profile;
         profile.radius = R;
         profile.mass = M;
@@ -120,15 +125,15 @@ private:
     // is the mean density of the sphere holding its mass.
     std::vector<PlacedParticle> onShells(int material, const EquationOfState& eos, double u) const {
         const double R = radius_, M = p_.real("mass"), a = exponent_;
-        const double rhoScale = (3.0 - a) * M / (4.0 * pi * std::pow(R, 3.0 - a));
+        const double rhoScale = densityScale();
         const hydrostatic::Profile profile = powerLawProfile();
         const hydrostatic::ShellPlan plan =
             hydrostatic::placeOnShells(profile, M / static_cast<double>(p_.integer("particles")));
         std::vector<PlacedParticle> out;
         out.reserve(plan.particles.size());
         for (const auto& q : plan.particles) {
-            const double rCentre = profile.radiusOfMass(q.mass);
-            const double rho = q.r > 0 ? rhoScale * std::pow(q.r, -a) : q.mass / (4.0 * pi / 3.0 * std::pow(rCentre, 3));
+            const double rho = q.r > 0 ? rhoScale * std::pow(q.r, -a)
+                                       : q.mass / (4.0 * pi / 3.0 * std::pow(profile.radiusOfMass(q.mass), 3));
             std::array<double, 3> x{};
             for (int k = 0; k < 3; ++k) x[k] = centre_[k] + q.x[k];
             out.push_back({x, q.mass, rho, eos.pressure(rho, u), u, material});
