@@ -22,3 +22,10 @@ add_test(NAME python_reader_solver_log
   COMMAND ${SHIZUKU_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_solver_log.py ${PROJECT_SOURCE_DIR}/python
           ${CMAKE_CURRENT_BINARY_DIR}/solver-log)
 set_tests_properties(python_reader_solver_log PROPERTIES LABELS "python" PASS_REGULAR_EXPRESSION "solver log ok")
+
+# The Evrard tutorial's 1D reference with a coarsened envelope (tutorials/planets/evrard).
+add_test(NAME evrard_reference_envelope
+  COMMAND ${SHIZUKU_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_evrard_reference.py
+          ${PROJECT_SOURCE_DIR}/tutorials/planets/evrard)
+set_tests_properties(evrard_reference_envelope PROPERTIES LABELS "python" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "evrard reference ok")

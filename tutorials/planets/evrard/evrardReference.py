@@ -24,6 +24,14 @@ changes halve with each doubling of N (the convergence table in README.md, N = 1
 
 Usage as a script: evrardReference.py [--shells N ...] prints the energies at the standard times
 and the kinetic-energy peak for each N (a convergence table in Markdown).
+
+evrardReference.py --outer F K [F K ...] [--shells N] solves it again with the outer fraction F
+of the mass cut into only K equal shells (the rest into N (1 - F) shells, default N = 2000) and
+prints each energy at the standard times as a ratio to the equal-shell solution's minus one: how
+much the energies depend on how finely the envelope is resolved, everything else kept fine
+(README.md, "Why the energies after the bounce converge slowly"). K >= 2: the viscosity's test
+for compression is dv < 0 across a shell, and a single shell spanning the whole diverging
+envelope can have dv < 0 while its volume grows, so that q does negative work on it.
 """
 import argparse
 import math
@@ -39,11 +47,18 @@ CFL = 0.25
 class Reference:
     """The solved collapse: energies at every step and profiles at the requested times."""
 
-    def __init__(self, shells, times, t_end):
-        self.shells = shells
+    def __init__(self, shells, times, t_end, edges=None):
+        """`shells` equal-mass shells, or the shells between the mass coordinates `edges`
+        (0 = e_0 < e_1 < ... < e_n = 1) when they are given."""
+        if edges is None:
+            edges, masses = np.arange(shells + 1) / shells, np.full(shells, 1.0 / shells)
+        else:
+            edges = np.asarray(edges, dtype=float)
+            masses = np.diff(edges)
+        self.shells = len(masses)
         self.history = None  # columns t, kinetic, thermal, potential
         self.profiles = {}   # t -> dict(r, rho, v, u, entropy, m) at the shell centres
-        self._solve(shells, sorted(set(times)), t_end)
+        self._solve(edges, masses, sorted(set(times)), t_end)
 
     def energies(self, t):
         """Kinetic, thermal, potential at time t (linear between the steps)."""
@@ -62,10 +77,9 @@ class Reference:
                 return float(tp), float(np.polyval((a, b, c), tp))
         return float(h[i, 0]), float(h[i, 1])
 
-    def _solve(self, n, times, t_end):
-        dm = np.full(n, 1.0 / n)
-        m_edge = np.arange(n + 1) / n                 # mass inside each node (rho = 1/(2 pi r): m = r^2)
-        r = np.sqrt(m_edge)
+    def _solve(self, m_edge, dm, times, t_end):
+        n = len(dm)                                   # m_edge: the mass inside each node, dm each shell's mass
+        r = np.sqrt(m_edge)                           # rho = 1/(2 pi r): m = r^2
         v = np.zeros(n + 1)
         u = np.full(n, U0)
         mu = np.empty(n + 1)                          # node masses
@@ -133,7 +147,7 @@ class Reference:
             a, Pq, rho, P, cs, dv = forces(r, vh, u)
             v = vh + 0.5 * dt * a
             u = heat(u, r, Pq, 0.5 * (vh + v), 0.5 * dt)
-            if np.any(u <= 0):
+            if not np.all(u > 0):
                 raise RuntimeError(f"u <= 0 at t = {t:.6g} (N = {n}): take a smaller CFL")
             a, Pq, rho, P, cs, dv = forces(r, v, u)
             t += dt
@@ -148,11 +162,54 @@ class Reference:
 STANDARD_TIMES = (0.0, 0.8, 1.2, 1.6, 2.0, 2.4, 3.0)
 
 
+def coarsenedEnvelope(shells, fraction, envelopeShells):
+    """Mass coordinates of shell edges: round(shells (1 - fraction)) equal shells inside
+    1 - fraction, then `envelopeShells` equal shells holding the outer `fraction` of the mass."""
+    if not 0 < fraction < 1:
+        raise ValueError(f"the envelope's mass fraction must lie in (0, 1), not {fraction:g}")
+    if envelopeShells < 2:
+        raise ValueError(f"the envelope needs at least 2 shells, not {envelopeShells} (see the module's docstring)")
+    inner = np.linspace(0.0, 1.0 - fraction, max(1, round(shells * (1.0 - fraction))) + 1)
+    return np.concatenate((inner, np.linspace(1.0 - fraction, 1.0, envelopeShells + 1)[1:]))
+
+
+def envelopeTable(shells, envelopes, end):
+    """Markdown rows: each coarsened envelope's energies at the standard times against `shells` equal shells."""
+    times = [t for t in STANDARD_TIMES if 0 < t <= end]
+    fine = Reference(shells, [], end)
+    print("| outer mass | its shells | " + " | ".join(f"K, U, W at t = {t:g}" for t in times) + " | energy change |")
+    print("|---|---|" + "---|" * (len(times) + 1))
+    for fraction, k in envelopes:
+        ref = Reference(0, [], end, edges=coarsenedEnvelope(shells, fraction, k))
+        cells = []
+        for t in times:
+            ratios = (a / b - 1 for a, b in zip(ref.energies(t), fine.energies(t)))
+            cells.append(", ".join(f"{x:+.3f}" for x in ratios))
+        e0, e1 = sum(ref.history[0, 1:]), sum(ref.history[-1, 1:])
+        print(f"| {fraction:g} | {k} | " + " | ".join(cells) + f" | {e1 / e0 - 1:.1e} |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--shells", type=int, nargs="+", default=[1000, 2000, 4000, 8000])
+    ap.add_argument("--shells", type=int, nargs="+", default=None)
     ap.add_argument("--end", type=float, default=3.0)
+    ap.add_argument("--outer", type=float, nargs="+", metavar="F K",
+                    help="pairs: the outer mass fraction F in K shells")
     args = ap.parse_args()
+    if args.outer is not None:
+        if len(args.outer) % 2 or any(k != int(k) for k in args.outer[1::2]):
+            ap.error("--outer takes pairs F K: a mass fraction and a whole number of shells")
+        if args.shells is not None and len(args.shells) != 1:
+            ap.error("--outer compares with one equal-shell solution: give one --shells N")
+        pairs = [(f, int(k)) for f, k in zip(args.outer[::2], args.outer[1::2])]
+        for f, k in pairs:
+            try:
+                coarsenedEnvelope(100, f, k)
+            except ValueError as e:
+                ap.error(str(e))
+        envelopeTable(args.shells[0] if args.shells else 2000, pairs, args.end)
+        return
+    args.shells = args.shells or [1000, 2000, 4000, 8000]
     print("| N shells | steps | t | kinetic | thermal | potential | total |")
     print("|---|---|---|---|---|---|---|")
     peaks = []
