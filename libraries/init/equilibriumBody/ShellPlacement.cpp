@@ -82,4 +82,35 @@ ShellPlan placeOnShells(const Profile& profile, double particleMass) {
     return plan;
 }
 
+ShellPlan placeOnGradedShells(const Profile& profile, const std::function<double(double)>& particleMassAt) {
+    ShellPlan plan;
+    std::mt19937_64 rng(20121); // the same seed as placeOnShells: sphInit builds the same body every time
+    const double mIn = profile.layers.front().m.front(), mOut = profile.layers.front().m.back();
+    const double rOut = profile.layerOuterRadius(0);
+    const double m0 = particleMassAt(mIn);
+    addShell(plan, 1, 0, m0, 0, rng);
+    long count = 1;
+    double mA = mIn + m0, rA = profile.radiusOfMass(mA);
+    ++plan.shells;
+    double previous = m0;
+    while (mA < mOut) {
+        // At most a factor 2 between neighbouring shells' particles: a steeper target is followed
+        // over more shells (SPH's sums tolerate neighbours of unequal mass, not of very unequal).
+        const double m = std::clamp(particleMassAt(mA), 0.5 * previous, 2.0 * previous);
+        double s = std::cbrt(m / profile.densityAt(rA));
+        s = std::cbrt(m / profile.densityAt(std::min(rA + 0.5 * s, rOut)));
+        double mB = rA + s < rOut ? profile.massAt(rA + s) : mOut;
+        if (mOut - mB < 0.5 * (mB - mA)) mB = mOut; // no thin shell of stragglers at the surface
+        const long k = std::max(1L, std::lround((mB - mA) / m));
+        previous = (mB - mA) / static_cast<double>(k);
+        addShell(plan, k, profile.radiusOfMass(0.5 * (mA + mB)), previous, 0, rng);
+        count += k;
+        mA = mB;
+        rA = mB < mOut ? profile.radiusOfMass(mB) : rOut;
+        ++plan.shells;
+    }
+    plan.perLayer.push_back(count);
+    return plan;
+}
+
 } // namespace shizuku::hydrostatic

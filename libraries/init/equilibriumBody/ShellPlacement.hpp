@@ -1,5 +1,6 @@
 #pragma once
-// Equal-mass particles on concentric shells that follow a radial density profile.
+// Particles on concentric shells that follow a radial density profile: of equal mass
+// (placeOnShells), or of a mass that varies with the enclosed mass (placeOnGradedShells, below).
 //
 // Each layer of the profile gets a whole number of particles n_l = round(M_l / m) of mass
 // M_l / n_l (so the layers' masses are exact and a particle never straddles a density jump).
@@ -12,6 +13,7 @@
 #include "init/equilibriumBody/HydrostaticProfile.hpp"
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace shizuku::hydrostatic {
@@ -32,5 +34,14 @@ struct ShellPlan {
 // `particleMass` is the target mass m. A layer lighter than m / 2 gets no particle: reported in
 // perLayer (0) for the caller to refuse.
 ShellPlan placeOnShells(const Profile& profile, double particleMass);
+
+// Particles whose mass varies with the mass enclosed, for a one-layer profile (powerLawSphere's
+// lighter envelope): `particleMassAt(M_<)` is the target mass where M_< is enclosed. The centre
+// particle, then shells from the inside out, each one local spacing (m / rho)^(1/3) thick for the
+// target m at its inner edge, holding round(its mass / m) particles that share its mass exactly
+// (the enclosed mass is exact at every shell); the last shell takes what is left when that is less
+// than half a shell. A shell's particles are at most twice as heavy or as light as the previous
+// shell's: a target that falls faster is reached a few shells later.
+ShellPlan placeOnGradedShells(const Profile& profile, const std::function<double(double)>& particleMassAt);
 
 } // namespace shizuku::hydrostatic

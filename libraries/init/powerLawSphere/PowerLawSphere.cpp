@@ -19,7 +19,9 @@
 // law, and the particles keep equal masses. A lattice's rows through the centre stay rows under
 // the radial stretch; `jitter` breaks them (README.md, "Jitter"). `placement: shells` instead puts
 // the particles on concentric shells one local spacing thick, as equilibriumBody does (README.md,
-// "Shells"): no rows and the same spacing along the radius as across it.
+// "Shells"): no rows and the same spacing along the radius as across it; with it, `envelopeMass`
+// and `envelopeRefinement` put the outer mass into lighter particles (README.md, "Lighter
+// envelope").
 #include "core/Error.hpp"
 #include "eos/Materials.hpp"
 #include "init/BallShape.hpp"
@@ -28,6 +30,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -127,8 +130,16 @@ private:
         const double R = radius_, M = p_.real("mass"), a = exponent_;
         const double rhoScale = densityScale();
         const hydrostatic::Profile profile = powerLawProfile();
-        const hydrostatic::ShellPlan plan =
-            hydrostatic::placeOnShells(profile, M / static_cast<double>(p_.integer("particles")));
+        const double m = M / static_cast<double>(p_.integer("particles"));
+        const double F = p_.real("envelopeMass"), lighter = p_.real("envelopeRefinement");
+        // The lighter envelope: the target mass falls geometrically from m at the enclosed mass
+        // (1 - 2F) M to m / lighter at (1 - F) M, so that neighbouring shells' masses differ little.
+        const auto massAt = [=](double enclosed) {
+            const double x = std::clamp((enclosed / M - (1.0 - 2.0 * F)) / F, 0.0, 1.0);
+            return m * std::pow(lighter, -x);
+        };
+        const hydrostatic::ShellPlan plan = F > 0 ? hydrostatic::placeOnGradedShells(profile, massAt)
+                                                  : hydrostatic::placeOnShells(profile, m);
         std::vector<PlacedParticle> out;
         out.reserve(plan.particles.size());
         for (const auto& q : plan.particles) {
@@ -139,7 +150,10 @@ private:
             out.push_back({x, q.mass, rho, eos.pressure(rho, u), u, material});
         }
         spdlog::info("powerLawSphere: R = {:.6g}, M = {:.6g}, rho = {:.6g} r^-{:g}; {} particles of mass {:.6g} on {} "
-                     "shells", R, M, rhoScale, a, out.size(), plan.particles.front().mass, plan.shells);
+                     "shells{}", R, M, rhoScale, a, out.size(), plan.particles.front().mass, plan.shells,
+                     F > 0 ? fmt::format(", the outer {:g} of the mass in particles {:g} times lighter ({:.6g})", F,
+                                         lighter, plan.particles.back().mass)
+                           : "");
         return out;
     }
 
@@ -203,6 +217,12 @@ SHIZUKU_REGISTER(shapeRegistry(),
       ParamSpec::word("placement", "lattice", "lattice (a cubic lattice stretched radially) or shells (concentric "
                                               "shells one local spacing thick, as equilibriumBody places them)",
                       {"lattice", "shells"}),
+      ParamSpec::real("envelopeMass", 0, "with placement shells: the outer fraction F of the mass in lighter "
+                                         "particles (envelopeRefinement times lighter; their mass falls from M / "
+                                         "particles at the enclosed mass (1 - 2F) M to that at (1 - F) M); 0: none")
+          .atLeast(0).below(0.5),
+      ParamSpec::real("envelopeRefinement", 1, "how many times lighter the envelope's particles are (envelopeMass)")
+          .atLeast(1),
       ParamSpec::real("jitter", 0, "each lattice point moved at random by up to jitter/2 of the spacing per coordinate "
                                    "before the stretch (0: the lattice itself), which breaks its rows through the centre")
           .atLeast(0).below(1),
@@ -218,6 +238,21 @@ SHIZUKU_REGISTER(shapeRegistry(),
          if (p.word("placement") == "shells" && p.given("jitter")) {
              throw p.error("jitter", "jitter moves the points of the lattice, and placement is shells (no lattice, no "
                                      "rows to break): remove jitter, or use placement: lattice");
+         }
+         if (p.given("envelopeMass") != p.given("envelopeRefinement")) {
+             const char* given = p.given("envelopeMass") ? "envelopeMass" : "envelopeRefinement";
+             throw p.error(given, "envelopeMass and envelopeRefinement go together (the outer fraction of the mass, "
+                                  "and how many times lighter its particles are): give both, or neither");
+         }
+         if (p.given("envelopeMass") && p.word("placement") != "shells") {
+             throw p.error("envelopeMass", "a lighter envelope needs placement: shells (the lattice's particles "
+                                           "are all of one mass)");
+         }
+         if (p.given("envelopeMass") && !(p.real("envelopeMass") > 0 && p.real("envelopeRefinement") > 1)) {
+             throw p.error("envelopeMass", fmt::format("envelopeMass {:g} with envelopeRefinement {:g} changes no "
+                                                       "particle: give envelopeMass > 0 and envelopeRefinement > 1, or "
+                                                       "remove both", p.real("envelopeMass"),
+                                                       p.real("envelopeRefinement")));
          }
          if (p.given("seed") && p.real("jitter") == 0) {
              throw p.error("seed", "seed sets jitter's random numbers, and jitter is 0: give jitter > 0 as well, or "

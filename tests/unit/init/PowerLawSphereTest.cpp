@@ -211,6 +211,57 @@ TEST(PowerLawSphere, ShellPlacementMatchesTheMassAtEveryShellWithoutRays) {
     RecordProperty("worstSpacingRatio", std::to_string(worstRatio));
 }
 
+// envelopeMass: 0.25 with envelopeRefinement: 8: the inner half of the mass in particles of
+// M / particles and the outermost shell in particles 8 times lighter (each shell's particles share
+// its mass, so to the rounding of its count: 15 % asserted), the masses falling outwards between
+// them by at most a factor 2 from one shell to the next (to the rounding: 2.02), the enclosed mass
+// at every shell that of the power law to round-off, and no two particles on one ray.
+TEST(PowerLawSphere, LighterEnvelopeKeepsTheMassAtEveryShell) {
+    const std::array<double, 3> c{1, -2, 0.5};
+    Particles p = generate(replaced(cloud, "      particles: 6000\n",
+                                    "      particles: 6000\n      placement: shells\n      envelopeMass: 0.25\n"
+                                    "      envelopeRefinement: 8\n"),
+                           3);
+    const auto& m = p.scalar(field::mass);
+    std::vector<double> r = radii(p, c);
+    std::vector<std::pair<double, std::size_t>> byRadius;
+    for (std::size_t i = 0; i < p.size(); ++i) byRadius.push_back({r[i], i});
+    std::sort(byRadius.begin(), byRadius.end());
+    ASSERT_LT(byRadius[0].first, 1e-12);
+    EXPECT_EQ(collinearPairs(p, c), 0u);
+    const double m0 = 2.0 / 6000;
+    double enclosedBefore = m[byRadius[0].second], previousMass = m[byRadius[0].second];
+    std::size_t k = 1, shells = 0;
+    double worstStep = 1;
+    while (k < byRadius.size()) {
+        const double rs = byRadius[k].first, ms = m[byRadius[k].second];
+        double shellMass = 0;
+        std::size_t n = 0;
+        for (; k < byRadius.size() && byRadius[k].first <= rs * (1 + 1e-9); ++k, ++n) {
+            EXPECT_NEAR(m[byRadius[k].second], ms, 1e-15) << "one mass per shell";
+            shellMass += m[byRadius[k].second];
+        }
+        const double enclosed = enclosedBefore + 0.5 * shellMass;
+        EXPECT_NEAR(enclosed, 2.0 * (rs / 1.5) * (rs / 1.5), 1e-9) << "shell " << shells;
+        const double q = enclosedBefore / 2.0; // the enclosed mass fraction at the shell's inner edge
+        if (q < 0.5) {
+            EXPECT_NEAR(ms, m0, 0.15 * m0) << "shell " << shells;
+        } else {
+            EXPECT_LE(ms, previousMass * 1.01) << "shell " << shells << ": the masses fall outwards";
+        }
+        worstStep = std::max(worstStep, previousMass / ms);
+        previousMass = ms;
+        enclosedBefore += shellMass;
+        ++shells;
+    }
+    EXPECT_NEAR(enclosedBefore, 2.0, 1e-12);
+    EXPECT_LT(worstStep, 2.02);
+    EXPECT_GT(worstStep, 1.5); // the fall is there
+    EXPECT_NEAR(m[byRadius.back().second], m0 / 8, 0.15 * m0 / 8);
+    RecordProperty("particles", std::to_string(p.size()));
+    RecordProperty("worstMassStep", std::to_string(worstStep));
+}
+
 // a = 0 is the lattice sphere itself: uniform density 3M / (4 pi R^3), no stretch.
 TEST(PowerLawSphere, ExponentZeroIsTheUniformSphere) {
     Particles p = generate(replaced(cloud, "exponent: 1", "exponent: 0"), 3);
@@ -239,4 +290,17 @@ TEST(PowerLawSphere, RefusesBadInput) {
                 3, "regions[0].shape.jitter", "placement is shells");
     expectError(replaced(cloud, "      particles: 6000\n", "      particles: 6000\n      seed: 3\n"), 3,
                 "regions[0].shape.seed", "give jitter > 0");
+    expectError(replaced(cloud, "      particles: 6000\n", "      particles: 6000\n      envelopeMass: 0.2\n"), 3,
+                "regions[0].shape.envelopeMass", "go together");
+    expectError(replaced(cloud, "      particles: 6000\n",
+                         "      particles: 6000\n      envelopeMass: 0.2\n      envelopeRefinement: 4\n"),
+                3, "regions[0].shape.envelopeMass", "placement: shells");
+    expectError(replaced(cloud, "      particles: 6000\n",
+                         "      particles: 6000\n      placement: shells\n      envelopeMass: 0.2\n"
+                         "      envelopeRefinement: 1\n"),
+                3, "regions[0].shape.envelopeMass", "changes no particle");
+    expectError(replaced(cloud, "      particles: 6000\n",
+                         "      particles: 6000\n      placement: shells\n      envelopeMass: 0.6\n"
+                         "      envelopeRefinement: 4\n"),
+                3, "regions[0].shape.envelopeMass", "");
 }
