@@ -151,8 +151,9 @@ private:
         }
         spdlog::info("powerLawSphere: R = {:.6g}, M = {:.6g}, rho = {:.6g} r^-{:g}; {} particles of mass {:.6g} on {} "
                      "shells{}", R, M, rhoScale, a, out.size(), plan.particles.front().mass, plan.shells,
-                     F > 0 ? fmt::format(", the outer {:g} of the mass in particles {:g} times lighter ({:.6g})", F,
-                                         lighter, plan.particles.back().mass)
+                     F > 0 ? fmt::format(", the outer {:g} of the mass in particles up to {:g} times lighter (the "
+                                         "outermost shell's: {:.6g}, {:.3g} times lighter)", F, lighter,
+                                         plan.particles.back().mass, m / plan.particles.back().mass)
                            : "");
         return out;
     }
