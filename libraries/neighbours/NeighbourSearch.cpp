@@ -210,7 +210,7 @@ void NeighbourSearch::buildCandidates(const Particles& p) {
     const double* xs2 = dim > 2 ? xs[2].data() : xs0;
     const double w1 = dim > 1 ? 1.0 : 0.0, w2 = dim > 2 ? 1.0 : 0.0;
     // The pair criterion, one expression for both searches: they find the same pairs.
-    auto pairs = [&](const double* xi, double ci, std::size_t s) {
+    auto isPair = [&](const double* xi, double ci, std::size_t s) {
         const double d0 = xi[0] - xs0[s], d1 = w1 * (xi[1] - xs1[s]), d2 = w2 * (xi[2] - xs2[s]);
         const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
         const double c = std::max(ci, cs[s]);
@@ -224,7 +224,7 @@ void NeighbourSearch::buildCandidates(const Particles& p) {
                 const double ci = cutoff_[i];
                 grid_.forEachRun(xi, [&](std::size_t b, std::size_t e) {
                     for (std::size_t s = b; s < e; ++s) {
-                        if (pairs(xi, ci, s) && items[s] != i) out.push_back(items[s]);
+                        if (isPair(xi, ci, s) && items[s] != i) out.push_back(items[s]);
                     }
                 });
             };
@@ -241,7 +241,7 @@ void NeighbourSearch::buildCandidates(const Particles& p) {
             const double ci = cutoff_[i];
             slots.clear();
             tree.forEachNear(xi, ci, [&](std::uint32_t s) {
-                if (pairs(xi, ci, s) && items[s] != i) slots.push_back(s);
+                if (isPair(xi, ci, s) && items[s] != i) slots.push_back(s);
             });
             std::sort(slots.begin(), slots.end());
             for (std::uint32_t s : slots) out.push_back(items[s]);

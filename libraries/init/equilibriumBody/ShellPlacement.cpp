@@ -42,6 +42,13 @@ void addShell(ShellPlan& plan, long n, double radius, double mass, int layer, st
     }
 }
 
+// A shell starting at rA is one local spacing (m / rho)^(1/3) thick for particles of mass m, the
+// density taken half a spacing out (iterated once).
+double shellThickness(const Profile& profile, double m, double rA, double rOut) {
+    const double s = std::cbrt(m / profile.densityAt(rA));
+    return std::cbrt(m / profile.densityAt(std::min(rA + 0.5 * s, rOut)));
+}
+
 } // namespace
 
 ShellPlan placeOnShells(const Profile& profile, double particleMass) {
@@ -65,9 +72,7 @@ ShellPlan placeOnShells(const Profile& profile, double particleMass) {
             ++plan.shells;
         }
         while (left > 0) {
-            // One local spacing thick, the density taken half a spacing out (iterated once).
-            double s = std::cbrt(m / profile.densityAt(rA));
-            s = std::cbrt(m / profile.densityAt(std::min(rA + 0.5 * s, rOut)));
+            const double s = shellThickness(profile, m, rA, rOut);
             long k = left;
             if (rA + s < rOut) k = std::clamp(std::lround((profile.massAt(rA + s) - mA) / m), 1L, left);
             if (left - k < k / 2) k = left; // no thin shell of stragglers at the layer's edge
@@ -97,8 +102,7 @@ ShellPlan placeOnGradedShells(const Profile& profile, const std::function<double
         // At most a factor 2 between neighbouring shells' particles: a steeper target is followed
         // over more shells (SPH's sums tolerate neighbours of unequal mass, not of very unequal).
         const double m = std::clamp(particleMassAt(mA), 0.5 * previous, 2.0 * previous);
-        double s = std::cbrt(m / profile.densityAt(rA));
-        s = std::cbrt(m / profile.densityAt(std::min(rA + 0.5 * s, rOut)));
+        const double s = shellThickness(profile, m, rA, rOut);
         double mB = rA + s < rOut ? profile.massAt(rA + s) : mOut;
         if (mOut - mB < 0.5 * (mB - mA)) mB = mOut; // no thin shell of stragglers at the surface
         const long k = std::max(1L, std::lround((mB - mA) / m));

@@ -123,9 +123,10 @@ private:
         return profile;
     }
 
-    // `placement: shells`: equal-mass particles on concentric shells one local spacing thick
-    // (libraries/init/equilibriumBody/ShellPlacement.hpp), a particle at the centre whose density
-    // is the mean density of the sphere holding its mass.
+    // `placement: shells`: particles on concentric shells one local spacing thick
+    // (libraries/init/equilibriumBody/ShellPlacement.hpp), of equal mass or with a lighter
+    // envelope, a particle at the centre whose density is the mean density of the sphere holding
+    // its mass.
     std::vector<PlacedParticle> onShells(int material, const EquationOfState& eos, double u) const {
         const double R = radius_, M = p_.real("mass"), a = exponent_;
         const double rhoScale = densityScale();

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -46,6 +47,20 @@ std::vector<double> radii(const Particles& p, std::array<double, 3> c) {
         r.push_back(std::sqrt((x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) + (x[2] - c[2]) * (x[2] - c[2])));
     }
     return r;
+}
+
+// The particles grouped into runs of equal radius (to 1e-9 relative), from the centre outwards:
+// the shells of placement: shells, the first the particle at the centre.
+std::vector<std::vector<std::size_t>> shellsByRadius(const std::vector<double>& r) {
+    std::vector<std::size_t> order(r.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r[a] < r[b]; });
+    std::vector<std::vector<std::size_t>> shells;
+    for (std::size_t i : order) {
+        if (shells.empty() || r[i] > r[shells.back().front()] * (1 + 1e-9)) shells.emplace_back();
+        shells.back().push_back(i);
+    }
+    return shells;
 }
 
 // The largest |fraction of the particles inside s R - s^2| over s = 0.1 ... 0.9: the equal-mass
@@ -170,27 +185,22 @@ TEST(PowerLawSphere, ShellPlacementMatchesTheMassAtEveryShellWithoutRays) {
     const auto& m = p.scalar(field::mass);
     const auto& rho = p.scalar(field::density);
     std::vector<double> r = radii(p, c);
-    std::vector<std::pair<double, std::size_t>> byRadius;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        EXPECT_NEAR(m[i], 2.0 / 6000, 1e-15);
-        byRadius.push_back({r[i], i});
-    }
-    std::sort(byRadius.begin(), byRadius.end());
-    ASSERT_LT(byRadius[0].first, 1e-12);  // the centre particle
-    ASSERT_GT(byRadius[1].first, 0.01);   // and only one there
-    EXPECT_GT(rho[byRadius[0].second], rho[byRadius[1].second]);
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(m[i], 2.0 / 6000, 1e-15);
+    const auto shells = shellsByRadius(r);
+    ASSERT_GT(shells.size(), 1u);
+    const std::size_t centre = shells[0][0];
+    ASSERT_LT(r[centre], 1e-12);                // the centre particle
+    ASSERT_EQ(shells[0].size(), 1u);            // and only one there
+    ASSERT_GT(r[shells[1][0]], 0.01);
+    EXPECT_GT(rho[centre], rho[shells[1][0]]);
     EXPECT_EQ(collinearPairs(p, c), 0u);
-    // The shells: runs of equal radius.
+    // The shells around the centre.
     std::vector<double> shellRadius;
     std::vector<std::size_t> shellCount;
-    for (std::size_t k = 1; k < byRadius.size(); ++k) {
-        const double rk = byRadius[k].first;
-        EXPECT_NEAR(rho[byRadius[k].second], 2.0 / (2 * pi * 1.5 * 1.5 * rk), 1e-12 * rho[byRadius[k].second]);
-        if (shellRadius.empty() || rk > shellRadius.back() * (1 + 1e-9)) {
-            shellRadius.push_back(rk);
-            shellCount.push_back(0);
-        }
-        ++shellCount.back();
+    for (std::size_t s = 1; s < shells.size(); ++s) {
+        for (std::size_t i : shells[s]) EXPECT_NEAR(rho[i], 2.0 / (2 * pi * 1.5 * 1.5 * r[i]), 1e-12 * rho[i]);
+        shellRadius.push_back(r[shells[s][0]]);
+        shellCount.push_back(shells[s].size());
     }
     ASSERT_GT(shellRadius.size(), 10u);
     double inside = 1; // particles, the centre's included
@@ -224,40 +234,37 @@ TEST(PowerLawSphere, LighterEnvelopeKeepsTheMassAtEveryShell) {
                            3);
     const auto& m = p.scalar(field::mass);
     std::vector<double> r = radii(p, c);
-    std::vector<std::pair<double, std::size_t>> byRadius;
-    for (std::size_t i = 0; i < p.size(); ++i) byRadius.push_back({r[i], i});
-    std::sort(byRadius.begin(), byRadius.end());
-    ASSERT_LT(byRadius[0].first, 1e-12);
+    const auto shells = shellsByRadius(r);
+    ASSERT_GT(shells.size(), 1u);
+    ASSERT_LT(r[shells[0][0]], 1e-12);
     EXPECT_EQ(collinearPairs(p, c), 0u);
     const double m0 = 2.0 / 6000;
-    double enclosedBefore = m[byRadius[0].second], previousMass = m[byRadius[0].second];
-    std::size_t k = 1, shells = 0;
+    double enclosedBefore = 0, previousMass = m[shells[0][0]];
+    for (std::size_t i : shells[0]) enclosedBefore += m[i];
     double worstStep = 1;
-    while (k < byRadius.size()) {
-        const double rs = byRadius[k].first, ms = m[byRadius[k].second];
+    for (std::size_t s = 1; s < shells.size(); ++s) {
+        const double rs = r[shells[s][0]], ms = m[shells[s][0]];
         double shellMass = 0;
-        std::size_t n = 0;
-        for (; k < byRadius.size() && byRadius[k].first <= rs * (1 + 1e-9); ++k, ++n) {
-            EXPECT_NEAR(m[byRadius[k].second], ms, 1e-15) << "one mass per shell";
-            shellMass += m[byRadius[k].second];
+        for (std::size_t i : shells[s]) {
+            EXPECT_NEAR(m[i], ms, 1e-15) << "one mass per shell";
+            shellMass += m[i];
         }
         const double enclosed = enclosedBefore + 0.5 * shellMass;
-        EXPECT_NEAR(enclosed, 2.0 * (rs / 1.5) * (rs / 1.5), 1e-9) << "shell " << shells;
+        EXPECT_NEAR(enclosed, 2.0 * (rs / 1.5) * (rs / 1.5), 1e-9) << "shell " << s - 1;
         const double q = enclosedBefore / 2.0; // the enclosed mass fraction at the shell's inner edge
         if (q < 0.5) {
-            EXPECT_NEAR(ms, m0, 0.15 * m0) << "shell " << shells;
+            EXPECT_NEAR(ms, m0, 0.15 * m0) << "shell " << s - 1;
         } else {
-            EXPECT_LE(ms, previousMass * 1.01) << "shell " << shells << ": the masses fall outwards";
+            EXPECT_LE(ms, previousMass * 1.01) << "shell " << s - 1 << ": the masses fall outwards";
         }
         worstStep = std::max(worstStep, previousMass / ms);
         previousMass = ms;
         enclosedBefore += shellMass;
-        ++shells;
     }
     EXPECT_NEAR(enclosedBefore, 2.0, 1e-12);
     EXPECT_LT(worstStep, 2.02);
     EXPECT_GT(worstStep, 1.5); // the fall is there
-    EXPECT_NEAR(m[byRadius.back().second], m0 / 8, 0.15 * m0 / 8);
+    EXPECT_NEAR(m[shells.back().back()], m0 / 8, 0.15 * m0 / 8);
     RecordProperty("particles", std::to_string(p.size()));
     RecordProperty("worstMassStep", std::to_string(worstStep));
 }
