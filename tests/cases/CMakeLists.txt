@@ -1,6 +1,6 @@
 # Whole-case tests: tutorials run in-process at test resolution, checked against exact solutions.
 shizuku_test(test_cases SOURCES SodTest.cpp CaseErrorsTest.cpp EffectsTest.cpp RestartTest.cpp HeatingCoolingTest.cpp
-  ThreadDeterminismTest.cpp ViscositySwitchTest.cpp CullenDehnenSwitchTest.cpp ViscosityForceLoopTest.cpp NeighbourReuseTest.cpp SquareTest.cpp IndividualTimeStepsTest.cpp GracefulStopTest.cpp
+  ThreadDeterminismTest.cpp ViscositySwitchTest.cpp CullenDehnenSwitchTest.cpp ViscosityForceLoopTest.cpp NeighbourReuseTest.cpp SquareTest.cpp ArtificialConductivityTest.cpp IndividualTimeStepsTest.cpp GracefulStopTest.cpp
   HostileInputTest.cpp
   LIBS Shizuku::simulation Shizuku::init Shizuku::exact sphStudyDict LABELS case)
 

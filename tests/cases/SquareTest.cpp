@@ -1,6 +1,7 @@
 // The square test (tutorials/contact/squareTest) in-process at half its resolution (32 particles
 // per unit length outside, 1792 particles) to t = 0.5: with one h for every particle DISPH keeps
-// the pressure uniform and the square in place, standard SPH shows its contact error.
+// the pressure uniform and the square in place, standard SPH shows its contact error, and
+// artificial conductivity with the pressure signal (Price 2008) cuts its pressure blip.
 #include "CaseFixture.hpp"
 
 #include "core/FieldNames.hpp"
@@ -16,7 +17,8 @@ struct SquareResult {
     double energyChange;                // relative
 };
 
-SquareResult runSquare(const std::string& formulation) {
+// `physics`: constant/physics ("": the tutorial's, which lists nothing).
+SquareResult runSquare(const std::string& formulation, const std::string& physics = "") {
     CaseCopy c(tutorial("contact/squareTest"), "squareTest");
     c.replace("system/initDict", "spacing: 0.015625", "spacing: 0.03125");
     c.replace("system/initDict", "spacing: 0.0078125", "spacing: 0.015625");
@@ -24,6 +26,7 @@ SquareResult runSquare(const std::string& formulation) {
     c.replace("system/sphSchemes", "formulation: {type: disph}", "formulation: {type: " + formulation + "}");
     c.replace("system/controlDict", "endTime: 8", "endTime: 0.5");
     c.replace("system/controlDict", "writeControl: runTime", "writeControl: none");
+    if (!physics.empty()) c.write("constant/physics", physics);
     c.initialise();
     Case cs(c.dir());
     Simulation sim(cs);
@@ -61,6 +64,21 @@ TEST(SquareTest, DisphKeepsTheSquareAndStandardSphShowsItsContactError) {
     EXPECT_LT(std::abs(d.energyChange), 1e-3);
     EXPECT_GT(s.meanDeviation, 5 * d.meanDeviation);
     EXPECT_GT(s.maxDeviation, 0.2); // the surface-tension blip at the contact
+}
+
+// Standard SPH's blip is the pressure of particles that keep their own u while ρ is smoothed over
+// the jump; conduction spreads u until P is smooth (libraries/physics/artificialConductivity).
+TEST(SquareTest, ArtificialConductivityCutsStandardSphsPressureBlip) {
+    const SquareResult none = runSquare("standardSPH");
+    const SquareResult on =
+        runSquare("standardSPH", "conduction: {type: artificialConductivity, signalVelocity: pressure}\n");
+    std::printf("[ measured ] t = 0.5, standard SPH: mean %.3e max %.3e without conduction, %.3e %.3e with; "
+                "inside %.4f; dE/E %.2e\n",
+                none.meanDeviation, none.maxDeviation, on.meanDeviation, on.maxDeviation, on.inside, on.energyChange);
+    // Measured: mean 0.083 -> 0.054, max 0.358 -> 0.129, dE/E 8.2e-6.
+    EXPECT_LT(on.meanDeviation, 0.8 * none.meanDeviation);
+    EXPECT_LT(on.maxDeviation, 0.5 * none.maxDeviation);
+    EXPECT_LT(std::abs(on.energyChange), 1e-3);
 }
 
 } // namespace
