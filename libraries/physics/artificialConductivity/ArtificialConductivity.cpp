@@ -1,7 +1,6 @@
 #include "physics/artificialConductivity/ArtificialConductivity.hpp"
 
 #include "core/Error.hpp"
-#include "core/ResizeExact.hpp"
 #include "sph/PairLoop.hpp"
 
 #include <fmt/format.h>
@@ -13,17 +12,17 @@ namespace shizuku {
 
 ArtificialConductivity::ArtificialConductivity(double alpha, Signal signal, std::vector<std::string> materials,
                                                Dictionary where)
-    : alpha_(alpha), signal_(signal), materialNames_(std::move(materials)), where_(std::move(where)) {}
+    : alpha_(alpha), signal_(signal), materials_(std::move(materials), where), where_(std::move(where)) {}
 
 std::string ArtificialConductivity::describe() const {
     return fmt::format("artificialConductivity (alpha_u = {:g}, signal speed {}, materials {})", alpha_,
                        signal_ == Signal::velocity ? "|v_ij . r_ij| / r_ij (Wadsley et al. 2008)"
                                                    : "sqrt(|P_i - P_j| / rho_ij) (Price 2008)",
-                       materialNames_.empty() ? std::string("all") : joinNames(materialNames_));
+                       materials_.describe());
 }
 
 void ArtificialConductivity::bindEffects(const std::vector<const Effect*>& effects) {
-    if (!materialNames_.empty()) return;
+    if (!materials_.all()) return;
     for (const Effect* e : effects) {
         if (e->type() == "walls") {
             throw where_.error("materials", "this case lists walls, whose particles' u is held: give the fluid's "
@@ -31,13 +30,6 @@ void ArtificialConductivity::bindEffects(const std::vector<const Effect*>& effec
                                             "into the walls and lost");
         }
     }
-}
-
-void ArtificialConductivity::resolve(const StepContext& ctx) {
-    if (resolved_) return;
-    resolved_ = true;
-    active_.assign(ctx.materials.names().size(), materialNames_.empty() ? 1 : 0);
-    for (const auto& name : materialNames_) active_[ctx.materials.index(name, where_, "materials")] = 1;
 }
 
 // The pair sum, vectorised over the padded rows (PairLoop.hpp, `candidate`: beyond both supports
@@ -89,12 +81,8 @@ void ArtificialConductivity::conductionPass(const StepContext& ctx) const {
 }
 
 void ArtificialConductivity::addRates(StepContext& ctx) {
-    resolve(ctx);
+    materials_.fill(ctx, takesPart_);
     Particles& p = ctx.particles;
-    const auto& mat = p.materials();
-    const std::size_t total = p.total();
-    resizeExact(takesPart_, total);
-    for (std::size_t k = 0; k < total; ++k) takesPart_[k] = active_[mat[k]] ? 1.0 : 0.0;
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
         if (signal_ == Signal::velocity) conductionPass<K, D, Signal::velocity>(ctx);
         else conductionPass<K, D, Signal::pressure>(ctx);

@@ -27,6 +27,7 @@
 #include "core/Dictionary.hpp"
 #include "core/FieldNames.hpp"
 #include "physics/Effect.hpp"
+#include "physics/MaterialSelection.hpp"
 
 #include <string>
 #include <vector>
@@ -43,22 +44,17 @@ public:
     // With walls listed, `materials` must be given: the walls hold their particles' u, so heat
     // conducted into them would leave the energy budget.
     void bindEffects(const std::vector<const Effect*>& effects) override;
-    void checkMaterials(const Materials& materials) const override {
-        for (const auto& name : materialNames_) materials.index(name, where_, "materials");
-    }
+    void checkMaterials(const Materials& materials) const override { materials_.check(materials); }
     void addRates(StepContext& ctx) override;
     // No memory between evaluations: an evaluation of the active particles only is exact.
     std::string individualTimeStepsLimitation() const override { return ""; }
 
 private:
-    void resolve(const StepContext& ctx);
     template <class K, int D, Signal S> void conductionPass(const StepContext& ctx) const;
 
     double alpha_;
     Signal signal_;
-    std::vector<std::string> materialNames_; // empty: all
-    std::vector<char> active_;               // per material index: takes part
-    bool resolved_ = false;
+    MaterialSelection materials_;
     Dictionary where_;
     std::string density_ = field::density;
     std::vector<double> takesPart_; // per particle (real and ghost), 1 or 0, for the pair loop

@@ -47,19 +47,12 @@ template <int D> bool solveSmall(const double (&M)[D][D], const double (&b)[D], 
 
 DensityDiffusion::DensityDiffusion(double delta, bool renormalised, std::vector<std::string> materials,
                                    Dictionary where)
-    : delta_(delta), renormalised_(renormalised), materialNames_(std::move(materials)), where_(std::move(where)) {}
-
-void DensityDiffusion::resolve(const StepContext& ctx) {
-    if (!active_.empty()) return;
-    const auto names = ctx.materials.names();
-    active_.assign(names.size(), materialNames_.empty() ? 1 : 0);
-    for (const auto& name : materialNames_) active_[ctx.materials.index(name, where_, "materials")] = 1;
-}
+    : delta_(delta), renormalised_(renormalised), materials_(std::move(materials), where), where_(std::move(where)) {}
 
 std::string DensityDiffusion::describe() const {
     return fmt::format("densityDiffusion (delta-SPH, {}, delta = {:g}, on the evolved volume, materials {})",
                        renormalised_ ? "Antuono et al. 2010 renormalised gradient" : "Molteni & Colagrossi 2009",
-                       delta_, materialNames_.empty() ? std::string("all") : joinNames(materialNames_));
+                       delta_, materials_.describe());
 }
 
 void DensityDiffusion::declareFields(Particles& p) const {
@@ -78,31 +71,29 @@ std::vector<std::string> DensityDiffusion::ghostFields() const {
 }
 
 void DensityDiffusion::prepare(StepContext& ctx) {
-    resolve(ctx);
     if (!renormalised_) return;
     Particles& p = ctx.particles;
-    fillPairData(p, ctx.invH());
+    fillPairData(ctx);
     double* G[3] = {p.component(gradientField, 0), p.component(gradientField, 1), p.component(gradientField, 2)};
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() { gradientPass<K, D>(ctx, G); });
 }
 
 // Per particle (real and ghost), so that the pair loops have neither a division nor a test:
 // H, m/ρ, and 1 or 0 for a material that takes part or not.
-void DensityDiffusion::fillPairData(const Particles& p, const std::vector<double>& invH) {
-    const auto& mat = p.materials();
-    const char* on = active_.data();
+void DensityDiffusion::fillPairData(const StepContext& ctx) {
+    const Particles& p = ctx.particles;
+    const std::vector<double>& invH = ctx.invH();
     const double* m = p.scalar(field::mass);
     const double* rho = p.scalar(field::density);
     const std::size_t total = p.total();
     resizeExact(support_, total);
     resizeExact(volumeOverRho_, total);
-    resizeExact(takesPart_, total);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < total; ++k) {
         support_[k] = 1.0 / invH[k];
         volumeOverRho_[k] = m[k] / rho[k];
-        takesPart_[k] = on[mat[k]] ? 1.0 : 0.0;
     }
+    materials_.fill(ctx, takesPart_);
 }
 
 // Antuono's G_i = L_i b_i with M_ab = Σ V_j (∇_i W)_a (x_j - x_i)_b (L = M⁻¹) and
@@ -162,7 +153,6 @@ void DensityDiffusion::gradientPass(const StepContext& ctx, double* const (&G)[3
 }
 
 void DensityDiffusion::addRates(StepContext& ctx) {
-    resolve(ctx);
     Particles& p = ctx.particles;
     const double* rho = p.scalar(field::density);
     const double* c = p.scalar(field::soundSpeed);
@@ -175,7 +165,7 @@ void DensityDiffusion::addRates(StepContext& ctx) {
     // Again, not the arrays of prepare(): effects listed after this one (walls) may have set
     // densities in their prepare(), and m/ρ must be the current one (a streaming loop, cheap
     // beside the pair pass).
-    fillPairData(p, ctx.invH());
+    fillPairData(ctx);
     withKernel(ctx.kernel, p.dim(), [&]<class K, int D>() {
         if (renormalised_) diffusionPass<K, D, true>(ctx, G, rho, c, V, dV);
         else diffusionPass<K, D, false>(ctx, G, rho, c, V, dV);

@@ -21,6 +21,7 @@
 // correction keeps ψ consistent.
 #include "core/Dictionary.hpp"
 #include "physics/Effect.hpp"
+#include "physics/MaterialSelection.hpp"
 
 #include <optional>
 #include <string>
@@ -37,14 +38,13 @@ public:
     void declareFields(Particles& p) const override;
     std::vector<std::string> ghostFields() const override;
     void checkMaterials(const Materials& materials) const override {
-        for (const auto& name : materialNames_) materials.index(name, where_, "materials");
+        materials_.check(materials);
     }
     void prepare(StepContext& ctx) override;
     void addRates(StepContext& ctx) override;
 
 private:
-    void resolve(const StepContext& ctx);
-    void fillPairData(const Particles& p, const std::vector<double>& invH);
+    void fillPairData(const StepContext& ctx);
     template <class K, int D> void gradientPass(const StepContext& ctx, double* const (&G)[3]) const;
     template <class K, int D, bool Renormalised>
     void diffusionPass(const StepContext& ctx, const double* const (&G)[3], const double* rho, const double* c,
@@ -52,8 +52,7 @@ private:
 
     double delta_;
     bool renormalised_;
-    std::vector<std::string> materialNames_; // empty: all
-    std::vector<char> active_;               // per material index: takes part
+    MaterialSelection materials_;
     Dictionary where_;
     std::optional<EvolvedField> volume_; // the formulation's evolved volume V and dV/dt
     std::vector<double> support_, volumeOverRho_, takesPart_; // per particle, for the pair loop
